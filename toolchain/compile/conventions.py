@@ -1,0 +1,79 @@
+"""The CPU contract and the conventions each target bridges.
+
+The contract is XNA's: the application keeps its Direct3D 9 / XNA habits and
+lantern's outputs make every target behave like that.
+
+Matrices and ``mul(v, M)``
+    XNA matrices are row-major with row vectors: ``v' = v * M``, the
+    translation in the last row, and effects say ``mul(v, M)``.  fxc packs
+    effect matrices column-major by default, so the constant registers hold
+    the *columns* of M.  glslang reads an HLSL ``float4x4`` as a SPIR-V matrix
+    whose columns are the HLSL rows, turns ``mul(v, M)`` into
+    ``OpMatrixTimesVector(M, v)`` and marks HLSL ``column_major`` members
+    ``RowMajor`` — two transposes that cancel, so the std140 bytes are the
+    columns of M, 16 bytes each, exactly as fxc's registers.  SPIRV-Cross keeps
+    that (``layout(row_major)`` in GLSL 330/450; the flattened register array
+    of GLSL 120 / ES 100 rebuilds ``mat4(c0, c1, c2, c3)`` and multiplies
+    ``v * m``).  The upload rule is therefore one for all targets: write
+    ``M.T`` as C-order float32 at the member's offset.  ``row_major``
+    declared on a parameter flips it (rows contiguous); the manifest records
+    each matrix's layout.
+
+Clip-space depth
+    D3D's clip-space z runs over [0, w]; OpenGL's over [-w, w].  The GLSL
+    dialects for OpenGL (330, 120, ES 100, ES 300) end the vertex shader with
+    ``gl_Position.z = 2 * gl_Position.z - gl_Position.w`` (SPIRV-Cross's
+    ``--fixup-clipspace``); with the default glDepthRange(0, 1) the window
+    depth equals D3D's.  Vulkan's range is D3D's, so the SPIR-V and GLSL 450
+    are left alone.
+
+y
+    D3D and OpenGL clip space both have +y up; OpenGL's window origin is the
+    bottom-left, so a GL read-back is flipped to put row 0 at the top.
+    Vulkan's framebuffer y points down: lantern renders Vulkan with a
+    negative viewport height (y = height, height = -height; core since
+    Vulkan 1.1), so the SPIR-V runs unchanged and row 0 is the top.
+    Textures are never flipped: texture row 0 is v = 0 on every target.
+
+The D3D9 half-pixel offset
+    Direct3D 9 puts pixel centres on integer coordinates, half a pixel up and
+    left of Direct3D 10, OpenGL and Vulkan, which use +0.5.  lantern does
+    not emulate the D3D9 rasteriser: outputs rasterise with centres at +0.5
+    on every target (and so does the NumPy reference).  An effect that adds
+    the classic ``0.5 / size`` texel offset for D3D9 must drop it for these
+    targets; the validator's post-processing scenes test exactly that.
+
+``const`` globals
+    An uninitialised global ``const`` is a parameter the application sets in
+    fxc, but a constant zero in glslang; the translator keeps it a uniform.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+CONVENTIONS: dict[str, Any] = {
+    "matrix_upload": "HLSL column_major (default): std140 bytes are the columns of M (write M.T "
+    "C-order float32, 16-byte stride); row_major parameters: the rows of M",
+    "mul": "mul(v, M) with row vectors as XNA: v' = v * M",
+    "clip_depth": {
+        "hlsl": "[0, w]",
+        "gl": "remapped to [-w, w] in the vertex shader (gl_Position.z = 2z - w)",
+        "vulkan": "[0, w], unchanged",
+    },  # fmt: skip
+    "y": {
+        "hlsl": "+y up in clip space",
+        "gl": "+y up; read-back flipped so row 0 is the top",
+        "vulkan": "negative viewport height (y = H, height = -H); SPIR-V unchanged",
+    },  # fmt: skip
+    "pixel_centres": "at +0.5 (D3D10/GL/Vulkan); the D3D9 half-pixel offset is not emulated",
+    "texture_rows": "row 0 of an image is v = 0 on every target; nothing is flipped",
+    "uniform_block": "one std140 block 'Globals' (instance 'globals') at set 0 binding 0 in "
+    "SPIR-V, GLSL 330, ES 300 and 450; GLSL 120 and ES 100 get the same bytes as "
+    "the register array 'uniform vec4 Globals[N]' (N = size / 16, like D3D9's c0..cN)",
+    "sampler_binding": "1 + the D3D9 s-register, set 0; in GLSL the texture unit",
+    "vertex_input_locations": "by semantic: POSITION0 0, BLENDWEIGHT0 1, NORMAL0 2, COLOR0 3, "
+    "COLOR1 4, BLENDINDICES0 5, TANGENT0 6, BINORMAL0 7, TEXCOORD0-7 8-15",
+    "varying_locations": "by semantic: TEXCOORD0-9 0-9, COLOR0-1 10-11, FOG0 12; names v_<SEMANTIC>",
+    "vertex_color_clamp": "COLORn outputs of vs_1_1..vs_2_x are saturated, as D3D9 does",
+}

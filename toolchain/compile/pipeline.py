@@ -1,0 +1,204 @@
+"""HLSL unit → SPIR-V → five GLSL dialects, each output re-validated.
+
+Per pass: glslang compiles each stage (HLSL front end), the SPIR-V gets its
+block instance named (``spirv.name_uniform_block``) and passes spirv-val;
+SPIRV-Cross writes each dialect, and glslang re-validates every dialect at
+its own version and profile, linking the two stages.  Mesa links GLSL 330
+stages whose varying names differ without a word, so the vertex outputs and
+fragment inputs are also compared by name here.
+"""
+
+from __future__ import annotations
+
+import re
+import tempfile
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from toolchain.compile import spirv, tools
+from toolchain.diagnostics import Coord, Diagnostic, LanternError
+from toolchain.frontend.effect import Effect, PassModel, TechniqueModel
+from toolchain.translate.unit import Unit
+
+# dialect -> (label, SPIRV-Cross flags, glslang validation flags)
+DIALECTS: dict[str, tuple[str, list[str], list[str]]] = {
+    "330": ("GLSL 330 core", ["--version", "330", "--no-es", "--fixup-clipspace"], []),
+    "120": ("GLSL 120", ["--version", "120", "--no-es", "--flatten-ubo", "--fixup-clipspace"], []),
+    "100es": (
+        "GLSL ES 100",
+        ["--version", "100", "--es", "--flatten-ubo", "--fixup-clipspace"],
+        [],
+    ),
+    "300es": ("GLSL ES 300", ["--version", "300", "--es", "--fixup-clipspace"], []),
+    "450": (
+        "GLSL 450 (Vulkan)",
+        ["--version", "450", "--vulkan-semantics"],
+        ["-V", "--target-env", "vulkan1.1"],
+    ),
+}
+STAGE_WORD = {"vert": "vertex", "frag": "pixel"}
+_GLSLANG_ERR = re.compile(r"^ERROR: (?P<file>[^:]+):(?P<line>\d+): (?P<msg>.*)$")
+_GLSLANG_COL = re.compile(
+    r"^(?P<file>[^(]+)\((?P<line>\d+)\): error at column (?P<col>\d+), (?P<msg>.*)$"
+)
+
+
+@dataclass
+class PassOutput:
+    hlsl: dict[str, str]
+    spirv: dict[str, bytes]
+    glsl: dict[str, dict[str, str]]  # dialect -> stage -> source
+    reflection: dict[str, spirv.Reflection] = field(default_factory=dict)
+
+
+def _where(
+    effect: Effect, t: TechniqueModel, p: PassModel, stage: str, dialect: str | None = None
+) -> str:
+    text = f"effect {effect.name}, technique {t.name}, pass {p.name}, {STAGE_WORD[stage]} stage"
+    return text + (f", {DIALECTS[dialect][0]}" if dialect else "")
+
+
+def compile_pass(
+    effect: Effect, t: TechniqueModel, p: PassModel, units: dict[str, Unit]
+) -> PassOutput:
+    out = PassOutput({s: u.text for s, u in units.items()}, {}, {})
+    with tempfile.TemporaryDirectory(prefix="lantern-") as tmp:
+        work = Path(tmp)
+        for stage, unit in units.items():
+            out.spirv[stage] = _glslang(effect, t, p, stage, unit, work)
+            out.reflection[stage] = spirv.reflect(out.spirv[stage])
+        _check_varyings(effect, t, p, out)
+        for dialect in DIALECTS:
+            out.glsl[dialect] = {s: _cross(effect, t, p, s, dialect, work) for s in units}
+            _revalidate(effect, t, p, dialect, out.glsl[dialect], work)
+    return out
+
+
+def _stage_coord(p: PassModel, stage: str) -> Coord:
+    return p.stages[stage].coord
+
+
+def _tool(
+    effect: Effect,
+    t: TechniqueModel,
+    p: PassModel,
+    stage: str,
+    tool: str,
+    args: list[str],
+    cwd: Path,
+) -> tools.ToolResult:  # noqa: E501
+    try:
+        return tools.run(tool, args, cwd=cwd)
+    except tools.ToolFailure as exc:
+        raise LanternError.at(
+            _stage_coord(p, stage), f"{exc} on {_where(effect, t, p, stage)}", "FX9003"
+        ) from None
+
+
+def _glslang(
+    effect: Effect, t: TechniqueModel, p: PassModel, stage: str, unit: Unit, work: Path
+) -> bytes:
+    src = work / f"{stage}.hlsl"
+    src.write_text(unit.text)
+    spv = work / f"{stage}.spv"
+    args = ["-V", "-D", "--hlsl-dx9-compatible", "-S", stage, "-e", "main", "--source-entrypoint", "lantern_main",
+            "-o", spv.name, src.name]  # fmt: skip
+    result = _tool(effect, t, p, stage, "glslangValidator", args, work)
+    if result.returncode != 0 or not spv.exists():
+        raise LanternError(_glslang_diagnostics(effect, p, stage, result.stdout + result.stderr))
+    data = spirv.name_uniform_block(spv.read_bytes())
+    spv.write_bytes(data)
+    val = _tool(effect, t, p, stage, "spirv-val", [spv.name], work)
+    if val.returncode != 0:
+        message = (val.stdout + val.stderr).strip().splitlines()
+        raise LanternError.at(_stage_coord(p, stage), f"spirv-val rejects the SPIR-V of {_where(effect, t, p, stage)}: "
+                              f"{message[0] if message else 'no message'}", "FX4002")  # fmt: skip
+    return data
+
+
+def _glslang_diagnostics(effect: Effect, p: PassModel, stage: str, text: str) -> list[Diagnostic]:
+    by_name = {f.name: f.display for f in effect.pp.files}
+    cols: dict[tuple[str, int], int] = {}
+    for line in text.splitlines():
+        m = _GLSLANG_COL.match(line.strip())
+        if m:
+            cols[(m.group("file"), int(m.group("line")))] = int(m.group("col"))
+    diags: list[Diagnostic] = []
+    for line in text.splitlines():
+        m = _GLSLANG_ERR.match(line.strip())
+        if not m:
+            continue
+        name, number, msg = m.group("file"), int(m.group("line")), m.group("msg").strip()
+        if msg.startswith("'' : compilation terminated") or "compilation errors" in msg:
+            continue
+        msg = re.sub(r"\s+", " ", msg)
+        if name in by_name:
+            coord = Coord(by_name[name], number, cols.get((name, number), 1))
+        else:  # inside the generated wrapper: blame the entry point
+            fn = p.stages[stage].entry
+            coord = fn.coord
+            msg = f"in the entry wrapper of {fn.name}: {msg}"
+        diags.append(Diagnostic(coord, f"glslang: {msg}", "FX4001"))
+    if not diags:
+        first = next((ln for ln in text.splitlines() if ln.strip()), "no output")
+        diags.append(
+            Diagnostic(_stage_coord(p, stage), f"glslang failed: {first.strip()}", "FX4001")
+        )
+    # glslang often repeats one error as several follow-on lines: keep the first per line.
+    unique: dict[tuple[str, int], Diagnostic] = {}
+    for d in diags:
+        unique.setdefault((d.coord.file, d.coord.line), d)
+    return list(unique.values())
+
+
+def _check_varyings(effect: Effect, t: TechniqueModel, p: PassModel, out: PassOutput) -> None:
+    vs, fs = out.reflection["vert"], out.reflection["frag"]
+    vs_out = {n: loc for n, loc in vs.locations.items() if n.startswith("v_")}
+    for name, loc in sorted(fs.locations.items()):
+        if not name.startswith("v_"):
+            continue
+        if vs_out.get(name) != loc:
+            raise LanternError.at(
+                _stage_coord(p, "frag"),
+                f"{_where(effect, t, p, 'frag')}: varying {name} at location {loc} has no match in the "
+                f"vertex stage (vertex outputs: {', '.join(f'{n}@{v}' for n, v in sorted(vs_out.items()))})",
+                "FX5003",
+            )
+
+
+def _cross(
+    effect: Effect, t: TechniqueModel, p: PassModel, stage: str, dialect: str, work: Path
+) -> str:
+    label, flags, _ = DIALECTS[dialect]
+    dst = work / f"{stage}.{dialect}.glsl"
+    result = _tool(
+        effect, t, p, stage, "spirv-cross", [f"{stage}.spv", *flags, "--output", dst.name], work
+    )
+    if result.returncode != 0 or not dst.exists():
+        message = (result.stdout + result.stderr).strip().splitlines()
+        raise LanternError.at(_stage_coord(p, stage), f"SPIRV-Cross failed on {_where(effect, t, p, stage, dialect)}: "
+                              f"{message[-1] if message else 'no message'}", "FX5001")  # fmt: skip
+    return dst.read_text()
+
+
+def _revalidate(
+    effect: Effect,
+    t: TechniqueModel,
+    p: PassModel,
+    dialect: str,
+    sources: dict[str, str],
+    work: Path,
+) -> None:  # noqa: E501
+    label, _, flags = DIALECTS[dialect]
+    folder = work / f"check-{dialect}"
+    folder.mkdir()
+    names = []
+    for stage, text in sources.items():
+        (folder / f"shader.{stage}").write_text(text)
+        names.append(f"shader.{stage}")
+    extra = ["-o", "linked.spv"] if "-V" in flags else []
+    result = _tool(effect, t, p, "vert", "glslangValidator", [*flags, "-l", *extra, *names], folder)
+    if result.returncode != 0:
+        lines = [ln.strip() for ln in (result.stdout + result.stderr).splitlines() if "ERROR" in ln]
+        raise LanternError.at(_stage_coord(p, "vert"), f"glslang rejects the {label} of {_where(effect, t, p, 'vert')} "
+                              f"and its pixel stage: {lines[0] if lines else 'link failed'}", "FX5002")  # fmt: skip

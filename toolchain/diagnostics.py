@@ -1,0 +1,152 @@
+"""One error type for the whole toolchain, and the ways to print it.
+
+Every diagnostic points into an original source file (``Coord``), never into
+a generated translation unit: errors from glslang are mapped back through the
+``#line`` markers the translator writes.
+
+Codes (``FXnnnn``):
+  FX1xxx  reading and preprocessing (files, includes, macros, ``#error``)
+  FX2xxx  syntax (the effect parser)
+  FX3xxx  effect semantics (profiles, entry points, semantics, interfaces)
+  FX4xxx  glslang (HLSL to SPIR-V) and spirv-val
+  FX5xxx  SPIRV-Cross and re-validation / linking of the emitted GLSL
+  FX6xxx  scene files and validation set-up
+  FX9xxx  tools: missing, crashed, timed out
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass, field
+from typing import Any
+
+
+@dataclass(frozen=True, order=True)
+class Coord:
+    file: str
+    line: int
+    col: int
+
+    def __str__(self) -> str:
+        return f"{self.file}:{self.line}:{self.col}"
+
+
+@dataclass(frozen=True)
+class Diagnostic:
+    coord: Coord
+    message: str
+    code: str
+    severity: str = "error"
+
+    def __str__(self) -> str:
+        return f"{self.coord}: {self.severity}: {self.message} [{self.code}]"
+
+
+class LanternError(Exception):
+    """Errors in user input: exit status 1."""
+
+    def __init__(self, diagnostics: list[Diagnostic]) -> None:
+        super().__init__("\n".join(str(d) for d in diagnostics))
+        self.diagnostics = diagnostics
+
+    @classmethod
+    def at(cls, coord: Coord, message: str, code: str) -> LanternError:
+        return cls([Diagnostic(coord, message, code)])
+
+
+class EnvironmentProblem(Exception):
+    """The machine lacks something (a tool, a driver) or the command line is wrong: exit 2."""
+
+    def __init__(self, message: str, code: str = "FX9001") -> None:
+        super().__init__(message)
+        self.code = code
+
+
+@dataclass
+class Report:
+    """Diagnostics collected by a command, in a stable order."""
+
+    items: list[Diagnostic] = field(default_factory=list)
+
+    def extend(self, diags: list[Diagnostic]) -> None:
+        self.items.extend(diags)
+
+    def sorted(self) -> list[Diagnostic]:
+        return sorted(set(self.items), key=lambda d: (d.coord, d.code, d.message))
+
+
+def _github_escape(text: str) -> str:
+    return text.replace("%", "%25").replace("\r", "%0D").replace("\n", "%0A")
+
+
+def _github_prop(text: str) -> str:
+    return _github_escape(text).replace(":", "%3A").replace(",", "%2C")
+
+
+def format_diagnostics(diags: list[Diagnostic], fmt: str) -> str:
+    """Render diagnostics as ``text`` (file:line:col), ``github`` workflow
+    commands, or a ``json`` list."""
+    if fmt == "json":
+        return json.dumps([diagnostic_dict(d) for d in diags], indent=2) + "\n"
+    lines = []
+    for d in diags:
+        if fmt == "github":
+            kind = "error" if d.severity == "error" else "warning"
+            props = (
+                f"file={_github_prop(d.coord.file)},line={d.coord.line},"
+                f"col={d.coord.col},title={_github_prop(d.code)}"
+            )
+            lines.append(f"::{kind} {props}::{_github_escape(d.message)}")
+        else:
+            lines.append(str(d))
+    return "".join(line + "\n" for line in lines)
+
+
+def diagnostic_dict(d: Diagnostic) -> dict[str, Any]:
+    return {
+        "file": d.coord.file,
+        "line": d.coord.line,
+        "col": d.coord.col,
+        "severity": d.severity,
+        "code": d.code,
+        "message": d.message,
+    }
+
+
+def sarif_log(diags: list[Diagnostic], tool_version: str) -> dict[str, Any]:
+    """A SARIF 2.1.0 log with one run for these diagnostics."""
+    rules = sorted({d.code for d in diags})
+    return {
+        "version": "2.1.0",
+        "$schema": "https://json.schemastore.org/sarif-2.1.0.json",
+        "runs": [
+            {
+                "tool": {
+                    "driver": {
+                        "name": "lantern",
+                        "version": tool_version,
+                        "rules": [{"id": r} for r in rules],
+                    }
+                },
+                "results": [
+                    {
+                        "ruleId": d.code,
+                        "level": "error" if d.severity == "error" else "warning",
+                        "message": {"text": d.message},
+                        "locations": [
+                            {
+                                "physicalLocation": {
+                                    "artifactLocation": {"uri": d.coord.file},
+                                    "region": {
+                                        "startLine": max(d.coord.line, 1),
+                                        "startColumn": max(d.coord.col, 1),
+                                    },
+                                }
+                            }
+                        ],
+                    }
+                    for d in diags
+                ],
+            }
+        ],
+    }

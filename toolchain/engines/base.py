@@ -1,0 +1,112 @@
+"""The engine interface: what every renderer (gl, vk, ref) is given and returns.
+
+Engines only draw and read back. They never judge pixels; the comparison
+module does that (the executor/engine split of Amber).
+
+Lifecycle of an engine object::
+
+    engine = SomeEngine(options)    # cheap, touches no driver
+    info = engine.open()            # creates the context/device; raises
+                                    # EngineUnavailable when it cannot
+    frame = engine.render(draw)     # any number of times, any DrawCall
+    engine.close()                  # releases everything; idempotent
+
+Conventions every engine honours (the CPU contract is XNA's):
+
+* ``DrawCall.uniform_block`` is one std140 blob laid out exactly as the
+  manifest's reflection says (offsets from SPIR-V).  GLSL 330/450 and SPIR-V
+  bind it as the uniform block ``Globals`` at binding 0; GLSL 120 uploads the
+  same bytes to the register array ``uniform vec4 Globals[N]`` (``N = size/16``).
+* Textures: ``Texture.rgba`` row 0 is the top of the image and is texture
+  coordinate v = 0 (D3D's convention).  Uploading row 0 first gives exactly
+  that on GL and Vulkan, so nothing is flipped.
+* The returned ``Frame.rgba`` has row 0 at the top of the picture (clip-space
+  y = +1).  GL reads bottom-up and flips; Vulkan renders with a negative
+  viewport height and needs no flip; the reference rasterises top-down.
+* Depth test LESS against a depth buffer cleared to 1.0, no culling, no
+  blending, the clear colour from the DrawCall.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING, Any, Protocol
+
+if TYPE_CHECKING:
+    import numpy as np
+    import numpy.typing as npt
+
+
+class EngineUnavailable(Exception):
+    """The engine cannot start here (no driver, no library); the message says why."""
+
+
+@dataclass(frozen=True)
+class VertexAttribute:
+    semantic: str  # e.g. "POSITION0"
+    location: int  # SPIR-V / GLSL 330 location
+    name: str  # GLSL attribute name, e.g. "a_POSITION0" (bound by name in GLSL 120)
+    components: int  # 1..4 floats in the vertex buffer
+
+
+@dataclass(frozen=True)
+class Texture:
+    sampler: str  # GLSL sampler uniform name, e.g. "smp0"
+    binding: int  # Vulkan binding (set 0) and GL texture unit
+    rgba: npt.NDArray[np.uint8]  # (H, W, 4), row 0 = top = v 0
+    min_filter: str = "linear"  # "point" | "linear"
+    mag_filter: str = "linear"
+    mip_filter: str = "none"  # only "none" is rendered (no mip chain)
+    address_u: str = "wrap"  # "wrap" | "clamp" | "mirror" | "border"
+    address_v: str = "wrap"
+    border_color: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 0.0)
+
+
+@dataclass
+class DrawCall:
+    width: int
+    height: int
+    # Programs.  spirv: stage -> SPIR-V words as bytes ("vert", "frag").
+    spirv: dict[str, bytes]
+    # glsl: dialect ("330", "120", ...) -> {"vert": source, "frag": source}
+    glsl: dict[str, dict[str, str]]
+    attributes: list[VertexAttribute]
+    # vertices: semantic -> float32 array (n_vertices, components)
+    vertices: dict[str, npt.NDArray[np.float32]]
+    indices: npt.NDArray[np.uint32]  # (n_triangles, 3)
+    uniform_block: bytes  # std140 blob, see module comment
+    textures: list[Texture]
+    clear_color: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 1.0)
+    # For the reference engine: the model name and the uniform values by HLSL
+    # parameter name (float64 arrays, matrices as the HLSL sees them).
+    reference: str = ""
+    uniforms: dict[str, Any] = field(default_factory=dict)
+    # Which GLSL dialect a GL engine should run ("330" core or "120" compat).
+    dialect: str = "330"
+
+
+@dataclass
+class EngineInfo:
+    engine: str  # "gl", "vk", "ref"
+    renderer: str  # GL_RENDERER / VkPhysicalDeviceProperties.deviceName / "numpy"
+    version: str  # GL_VERSION / driver version string / numpy version
+    details: dict[str, str] = field(default_factory=dict)  # Mesa, LLVM, limits
+
+
+@dataclass
+class Frame:
+    rgba: npt.NDArray[Any]  # (H, W, 4); uint8 for gl/vk, float64 in [0,1]+ for ref
+    # ref only: per-pixel coverage mask (H, W) bool, and the index of the
+    # triangle that won the depth test there (-1 for background).
+    coverage: npt.NDArray[Any] | None = None
+    primitive: npt.NDArray[Any] | None = None
+
+
+class Engine(Protocol):
+    name: str
+
+    def open(self) -> EngineInfo: ...
+
+    def render(self, draw: DrawCall) -> Frame: ...
+
+    def close(self) -> None: ...

@@ -1,0 +1,404 @@
+"""The effect model at the centre of the toolchain, checked.
+
+``load_effect`` runs the front end (read, preprocess, parse) and turns the
+AST into an ``Effect``: uniforms in declaration order, samplers with their
+states and registers, techniques → passes → stages with the entry function
+and compile arguments.  Every later step reads this model only.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from toolchain.diagnostics import Coord, Diagnostic, LanternError
+from toolchain.frontend import ast
+from toolchain.frontend.parser import SAMPLER_TYPES, TEXTURE_TYPES, const_value, parse, stage_of
+from toolchain.frontend.preprocessor import Preprocessed, Preprocessor
+
+SUPPORTED_PROFILES = {
+    "vert": ["vs_1_1", "vs_2_0", "vs_2_a", "vs_2_x", "vs_3_0"],
+    "frag": [
+        "ps_1_1",
+        "ps_1_2",
+        "ps_1_3",
+        "ps_1_4",
+        "ps_2_0",
+        "ps_2_a",
+        "ps_2_b",
+        "ps_2_x",
+        "ps_3_0",
+    ],
+}
+_PROFILE = re.compile(r"^(vs|ps|gs|hs|ds|cs)_(\d+)_(\w+)$", re.IGNORECASE)
+
+_SAMPLER_STATES = {
+    "texture", "minfilter", "magfilter", "mipfilter", "filter", "addressu", "addressv",
+    "addressw", "bordercolor", "maxanisotropy", "mipmaplodbias", "miplodbias", "maxmiplevel",
+    "srgbtexture", "elementindex", "minlod", "maxlod",
+}  # fmt: skip
+_FILTERS = {"none", "point", "linear", "anisotropic", "pyramidalquad", "gaussianquad"}
+_ADDRESS = {"wrap": "wrap", "clamp": "clamp", "mirror": "mirror", "border": "border",
+            "mirroronce": "mirror_once"}  # fmt: skip
+
+
+@dataclass
+class Uniform:
+    coord: Coord
+    name: str
+    type: str  # HLSL type name
+    array: list[int]
+    modifiers: list[str]
+    semantic: str | None
+    register: str | None
+    annotations: dict[str, object]
+    default: object  # folded initialiser, or None
+    decl: ast.Variable
+
+
+@dataclass
+class Sampler:
+    coord: Coord
+    name: str
+    type: str  # sampler2D / samplerCUBE / sampler3D / sampler1D
+    register: int  # D3D9 s-register
+    texture: str | None
+    states: dict[str, object]  # normalised: min_filter, mag_filter, mip_filter, address_u/v/w, ...
+
+
+@dataclass
+class Stage:
+    stage: str  # "vert" | "frag"
+    profile: str
+    entry: ast.Function
+    args: list[ast.Expr]
+    coord: Coord  # the compile expression
+
+
+@dataclass
+class PassModel:
+    name: str
+    coord: Coord
+    stages: dict[str, Stage]
+    render_states: list[tuple[str, str]]
+    annotations: dict[str, object]
+
+
+@dataclass
+class TechniqueModel:
+    name: str
+    coord: Coord
+    passes: list[PassModel]
+    annotations: dict[str, object]
+
+
+@dataclass
+class Effect:
+    name: str  # file stem
+    path: Path
+    display: str
+    pp: Preprocessed
+    tree: ast.EffectAST
+    uniforms: list[Uniform] = field(default_factory=list)
+    samplers: list[Sampler] = field(default_factory=list)
+    structs: dict[str, ast.Struct] = field(default_factory=dict)
+    functions: dict[str, ast.Function] = field(default_factory=dict)
+    techniques: list[TechniqueModel] = field(default_factory=list)
+
+
+def load_effect(path: Path, root: Path, version: str) -> Effect:
+    pp = Preprocessor(root, version).run(path)
+    display = pp.files[0].display
+    tree = parse(pp.tokens, display)
+    effect = Effect(path.stem, path.resolve(), display, pp, tree)
+    _Builder(effect).build()
+    return effect
+
+
+def annotation_values(items: list[ast.Annotation]) -> dict[str, object]:
+    return {a.name: const_value(a.value) if a.value is not None else None for a in items}
+
+
+def render_value(e: ast.Expr) -> str:
+    """A state value as text, for the manifest."""
+    if isinstance(e, ast.Literal):
+        return e.text
+    if isinstance(e, ast.Name):
+        return e.name
+    if isinstance(e, ast.TextureRef):
+        return f"<{e.name}>"
+    if isinstance(e, ast.Unary):
+        return e.op + render_value(e.operand)
+    if isinstance(e, ast.Binary):
+        return f"{render_value(e.left)} {e.op} {render_value(e.right)}"
+    if isinstance(e, ast.Call):
+        return f"{e.callee}({', '.join(render_value(a) for a in e.args)})"
+    if isinstance(e, ast.InitList):
+        return "{" + ", ".join(render_value(a) for a in e.items) + "}"
+    if isinstance(e, ast.Compile):
+        return f"compile {e.profile} {e.entry}({', '.join(render_value(a) for a in e.args)})"
+    return "?"
+
+
+class _Builder:
+    def __init__(self, effect: Effect) -> None:
+        self.e = effect
+        self.errors: list[Diagnostic] = []
+
+    def fail(self, coord: Coord, message: str, code: str) -> None:
+        self.errors.append(Diagnostic(coord, message, code))
+
+    def build(self) -> None:
+        e = self.e
+        pending_samplers: list[ast.Variable] = []
+        for d in e.tree.decls:
+            if isinstance(d, ast.Struct):
+                e.structs[d.name] = d
+            elif isinstance(d, ast.Function):
+                if d.has_body or d.name not in e.functions:
+                    e.functions[d.name] = d
+            elif isinstance(d, ast.Variable):
+                if d.type.name in SAMPLER_TYPES:
+                    pending_samplers.append(d)
+                elif d.type.name in TEXTURE_TYPES or "static" in d.modifiers:
+                    continue
+                elif "const" in d.modifiers and d.init is not None:
+                    continue  # a compile-time constant, as fxc and glslang both treat it
+                else:
+                    self.uniform(d)
+        self.samplers(pending_samplers)
+        for t_index, t in enumerate(e.tree.techniques):
+            self.technique(t, t_index)
+        if not e.techniques and not self.errors:
+            self.fail(
+                Coord(e.display, 1, 1), "nothing to compile: the effect has no technique", "FX3001"
+            )
+        names = [t.name for t in e.techniques]
+        for t in e.techniques:
+            if names.count(t.name) > 1:
+                self.fail(t.coord, f"technique {t.name} is defined more than once", "FX3009")
+                break
+        if self.errors:
+            raise LanternError(self.errors)
+
+    def uniform(self, d: ast.Variable) -> None:
+        if d.type.name == "string" or d.type.name in self.e.structs:
+            if d.type.name in self.e.structs:
+                self.fail(d.coord, f"struct-typed parameter {d.name} is not supported", "FX3010")
+            return
+        if d.type.name == "void":
+            self.fail(d.coord, f"parameter {d.name} cannot be void", "FX3010")
+            return
+        default = const_value(d.init) if d.init is not None else None
+        self.e.uniforms.append(
+            Uniform(d.coord, d.name, d.type.name, d.array, d.modifiers, d.semantic, d.register,
+                    annotation_values(d.annotations), default, d)
+        )  # fmt: skip
+
+    def samplers(self, decls: list[ast.Variable]) -> None:
+        used: set[int] = set()
+        explicit: dict[str, int] = {}
+        for d in decls:
+            if d.register is not None:
+                if not d.register.startswith("s"):
+                    self.fail(
+                        d.coord, f"sampler {d.name} needs an s register, not {d.register}", "FX3011"
+                    )
+                    continue
+                n = int(d.register[1:])
+                if n in used:
+                    self.fail(d.coord, f"register s{n} is used by two samplers", "FX3011")
+                used.add(n)
+                explicit[d.name] = n
+        next_free = 0
+        for d in decls:
+            if d.name in explicit:
+                reg = explicit[d.name]
+            else:
+                while next_free in used:
+                    next_free += 1
+                reg = next_free
+                used.add(reg)
+            states, texture = self.sampler_states(d)
+            self.e.samplers.append(
+                Sampler(d.coord, d.name, self.sampler_type(d, texture), reg, texture, states)
+            )
+
+    def sampler_states(self, d: ast.Variable) -> tuple[dict[str, object], str | None]:
+        out: dict[str, object] = {
+            "min_filter": "point",
+            "mag_filter": "point",
+            "mip_filter": "none",
+            "address_u": "wrap",
+            "address_v": "wrap",
+            "address_w": "wrap",
+            "border_color": [0.0, 0.0, 0.0, 0.0],
+            "max_anisotropy": 1,
+            "mip_lod_bias": 0.0,
+            "max_mip_level": 0,
+        }  # fmt: skip  (D3D9's sampler defaults)
+        texture: str | None = None
+        textures = {
+            v.name
+            for v in self.e.tree.decls
+            if isinstance(v, ast.Variable) and v.type.name in TEXTURE_TYPES
+        }
+        for s in d.states or []:
+            key = s.name.lower()
+            if key not in _SAMPLER_STATES:
+                self.fail(s.coord, f"unknown sampler state {s.name}", "FX3012")
+                continue
+            v = s.value
+            if key == "texture":
+                if isinstance(v, ast.TextureRef):
+                    texture = v.name
+                elif isinstance(v, ast.Name):
+                    texture = v.name
+                else:
+                    self.fail(s.coord, "Texture = expects <name> or (name)", "FX3012")
+                    continue
+                if texture not in textures:
+                    self.fail(
+                        v.coord,
+                        f"sampler {d.name} names texture {texture}, which is not declared",
+                        "FX3013",
+                    )
+            elif key in ("minfilter", "magfilter", "mipfilter"):
+                word = render_value(v).lower()
+                if word not in _FILTERS:
+                    self.fail(
+                        v.coord,
+                        f"{s.name} must be one of None, Point, Linear, Anisotropic",
+                        "FX3012",
+                    )
+                    continue
+                if word == "anisotropic":
+                    word = "linear"  # rendered as linear: no anisotropy on the validation targets
+                out[
+                    {
+                        "minfilter": "min_filter",
+                        "magfilter": "mag_filter",
+                        "mipfilter": "mip_filter",
+                    }[key]
+                ] = word
+            elif key == "filter":
+                word = render_value(v).upper()
+                m = re.fullmatch(r"(?:COMPARISON_)?MIN_(\w+?)_MAG_(\w+?)_MIP_(\w+)", word)
+                if word == "ANISOTROPIC":
+                    out.update(min_filter="linear", mag_filter="linear", mip_filter="linear")
+                elif m:
+                    out.update(
+                        min_filter=m.group(1).lower(),
+                        mag_filter=m.group(2).lower(),
+                        mip_filter=m.group(3).lower(),
+                    )  # noqa: E501
+                else:
+                    self.fail(v.coord, f"bad Filter value {render_value(v)}", "FX3012")
+            elif key.startswith("address"):
+                word = render_value(v).lower()
+                if word not in _ADDRESS:
+                    self.fail(
+                        v.coord,
+                        f"{s.name} must be Wrap, Clamp, Mirror, Border or MirrorOnce",
+                        "FX3012",
+                    )
+                    continue
+                out["address_" + key[-1]] = _ADDRESS[word]
+            elif key == "bordercolor":
+                value = const_value(v)
+                if isinstance(value, list) and len(value) == 4:
+                    out["border_color"] = value
+                elif isinstance(value, int) and not isinstance(value, bool):
+                    out["border_color"] = [
+                        ((value >> sh) & 255) / 255 for sh in (16, 8, 0, 24)
+                    ]  # ARGB
+                else:
+                    self.fail(
+                        v.coord, "BorderColor expects float4(r, g, b, a) or 0xAARRGGBB", "FX3012"
+                    )
+            else:
+                value = const_value(v)
+                name = {"maxanisotropy": "max_anisotropy", "mipmaplodbias": "mip_lod_bias",
+                        "miplodbias": "mip_lod_bias", "maxmiplevel": "max_mip_level"}.get(key, key)  # fmt: skip
+                out[name] = value if value is not None else render_value(v)
+        return out, texture
+
+    def sampler_type(self, d: ast.Variable, texture: str | None) -> str:
+        if d.type.name != "sampler":
+            return d.type.name
+        if texture is not None:
+            for v in self.e.tree.decls:
+                if isinstance(v, ast.Variable) and v.name == texture and v.type.name != "texture":
+                    return v.type.name.replace("texture", "sampler")
+        # Plain `sampler`: the lookup functions that use it decide its dimension.
+        toks = self.e.pp.tokens
+        kinds = {"tex1D": "sampler1D", "tex3D": "sampler3D", "texCUBE": "samplerCUBE"}
+        for i, t in enumerate(toks[:-2]):
+            if t.text.startswith(("tex1D", "tex3D", "texCUBE")) and toks[i + 2].text == d.name:
+                for prefix, kind in kinds.items():
+                    if t.text.startswith(prefix):
+                        return kind
+        return "sampler2D"
+
+    def technique(self, t: ast.Technique, index: int) -> None:
+        name = t.name or f"technique{index}"
+        passes: list[PassModel] = []
+        for p_index, p in enumerate(t.passes):
+            pname = p.name or f"pass{p_index}"
+            stages: dict[str, Stage] = {}
+            states: list[tuple[str, str]] = []
+            for s in p.states:
+                stage = stage_of(s)
+                if stage is None:
+                    idx = f"[{s.index}]" if s.index is not None else ""
+                    states.append((s.name + idx, render_value(s.value)))
+                    continue
+                if not isinstance(s.value, ast.Compile):
+                    self.fail(
+                        s.coord, f"{s.name} must be 'compile <profile> <function>(...)'", "FX3002"
+                    )
+                    continue
+                self.stage(stage, s.value, stages, name, pname)
+            for need in ("vert", "frag"):
+                if need not in stages and not self.errors:
+                    what = "VertexShader" if need == "vert" else "PixelShader"
+                    self.fail(p.coord, f"pass {pname} of technique {name} sets no {what}", "FX3008")
+            passes.append(
+                PassModel(pname, p.coord, stages, states, annotation_values(p.annotations))
+            )
+        if not passes:
+            self.fail(t.coord, f"technique {name} has no pass", "FX3008")
+        self.e.techniques.append(
+            TechniqueModel(name, t.coord, passes, annotation_values(t.annotations))
+        )
+
+    def stage(
+        self, stage: str, c: ast.Compile, stages: dict[str, Stage], tname: str, pname: str
+    ) -> None:
+        m = _PROFILE.match(c.profile)
+        want = "vs" if stage == "vert" else "ps"
+        if not m:
+            self.fail(c.profile_coord, f"unknown shader profile {c.profile}", "FX3003")
+            return
+        if m.group(1).lower() != want:
+            self.fail(c.profile_coord, f"profile {c.profile} is not a {want}_* profile", "FX3003")
+            return
+        if c.profile.lower() not in SUPPORTED_PROFILES[stage]:
+            major = int(m.group(2))
+            why = "Shader Model 4 and later are not supported" if major >= 4 else "unknown profile"
+            self.fail(
+                c.profile_coord,
+                f"profile {c.profile}: {why}; use one of {', '.join(SUPPORTED_PROFILES[stage])}",
+                "FX3004",
+            )
+            return
+        fn = self.e.functions.get(c.entry)
+        if fn is None or not fn.has_body:
+            self.fail(
+                c.entry_coord,
+                f"technique {tname} pass {pname} compiles {c.entry}, which is not defined",
+                "FX3006",
+            )
+            return
+        stages[stage] = Stage(stage, c.profile.lower(), fn, c.args, c.coord)

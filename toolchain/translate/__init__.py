@@ -1,0 +1,1 @@
+"""Effect model → one glslang-ready HLSL translation unit per pass and stage."""

@@ -1,0 +1,74 @@
+"""Semantics, and the locations they get.
+
+glslang's HLSL front end numbers stage inputs and outputs in declaration
+order and ignores the TEXCOORDn / COLORn numbers, so a pixel shader whose
+input struct lists its fields in another order than the vertex shader's
+output links silently wrong.  lantern never lets glslang choose: the wrapper
+gives every input and output an explicit ``[[vk::location(N)]]`` from these
+tables, so both stages agree whatever order their structs use.
+
+Vertex inputs (attribute locations; the classic fixed-function aliasing, so a
+D3D9 vertex declaration maps one to one)::
+
+    POSITION0 0   BLENDWEIGHT0 1   NORMAL0 2   COLOR0 3   COLOR1 4
+    BLENDINDICES0 5   TANGENT0 6   BINORMAL0 7   TEXCOORD0..7 8..15
+
+Varyings (vertex outputs = pixel inputs)::
+
+    TEXCOORD0..9 0..9   COLOR0..1 10..11   FOG0 12
+
+The vertex position is ``POSITION[n]`` / ``SV_Position`` → the builtin
+position; pixel outputs ``COLOR[n]`` → ``SV_Target[n]`` (location n) and
+``DEPTH0`` → ``SV_Depth``.  A ``POSITION`` field in a pixel input struct (the
+XNA habit of reusing the vertex output struct) is not a varying in SM2/SM3:
+the wrapper sets it to zero.
+"""
+
+from __future__ import annotations
+
+import re
+
+VERTEX_INPUT_LOCATIONS: dict[str, int] = {
+    "POSITION0": 0, "BLENDWEIGHT0": 1, "NORMAL0": 2, "COLOR0": 3, "COLOR1": 4,
+    "BLENDINDICES0": 5, "TANGENT0": 6, "BINORMAL0": 7,
+    **{f"TEXCOORD{n}": 8 + n for n in range(8)},
+}  # fmt: skip
+VARYING_LOCATIONS: dict[str, int] = {
+    **{f"TEXCOORD{n}": n for n in range(10)},
+    "COLOR0": 10, "COLOR1": 11, "FOG0": 12,
+}  # fmt: skip
+_SEMANTIC = re.compile(r"^([A-Za-z_]+?)(\d*)$")
+_NUMERIC = re.compile(
+    r"^(bool|int|uint|dword|half|float|double|min16float|min10float)([1-4])?(?:x([1-4]))?$"
+)
+
+
+def canonical(semantic: str) -> str:
+    """``TexCoord`` → ``TEXCOORD0``, ``SV_Target1`` → ``COLOR1``, ``SV_Position`` → ``POSITION0``."""
+    m = _SEMANTIC.match(semantic)
+    if not m:
+        return semantic.upper()
+    base, index = m.group(1).upper(), m.group(2) or "0"
+    base = {
+        "SV_POSITION": "POSITION",
+        "SV_TARGET": "COLOR",
+        "SV_DEPTH": "DEPTH",
+        "TEXCOORD_": "TEXCOORD",
+    }.get(base, base)  # noqa: E501
+    return f"{base}{int(index)}"
+
+
+def components(type_name: str) -> int | None:
+    """Scalar/vector component count; None for matrices, structs and objects."""
+    m = _NUMERIC.match(type_name)
+    if not m or m.group(3):
+        return None
+    return int(m.group(2) or 1)
+
+
+def base_type(type_name: str) -> str:
+    m = _NUMERIC.match(type_name)
+    return m.group(1) if m else type_name
+
+
+SWIZZLE = ["", "x", "xy", "xyz", "xyzw"]
