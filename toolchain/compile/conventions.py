@@ -60,12 +60,12 @@ CONVENTIONS: dict[str, Any] = {
         "hlsl": "[0, w]",
         "gl": "remapped to [-w, w] in the vertex shader (gl_Position.z = 2z - w)",
         "vulkan": "[0, w], unchanged",
-    },  # fmt: skip
+    },
     "y": {
         "hlsl": "+y up in clip space",
         "gl": "+y up; read-back flipped so row 0 is the top",
         "vulkan": "negative viewport height (y = H, height = -H); SPIR-V unchanged",
-    },  # fmt: skip
+    },
     "pixel_centres": "at +0.5 (D3D10/GL/Vulkan); the D3D9 half-pixel offset is not emulated",
     "texture_rows": "row 0 of an image is v = 0 on every target; nothing is flipped",
     "uniform_block": "one std140 block 'Globals' (instance 'globals') at set 0 binding 0 in "

@@ -16,6 +16,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from toolchain.compile import spirv, tools
+from toolchain.compile.spirv import Reflection
 from toolchain.diagnostics import Coord, Diagnostic, LanternError
 from toolchain.frontend.effect import Effect, PassModel, TechniqueModel
 from toolchain.translate.unit import Unit
@@ -48,7 +49,7 @@ class PassOutput:
     hlsl: dict[str, str]
     spirv: dict[str, bytes]
     glsl: dict[str, dict[str, str]]  # dialect -> stage -> source
-    reflection: dict[str, spirv.Reflection] = field(default_factory=dict)
+    reflection: dict[str, Reflection] = field(default_factory=dict)
 
 
 def _where(
@@ -101,8 +102,20 @@ def _glslang(
     src = work / f"{stage}.hlsl"
     src.write_text(unit.text)
     spv = work / f"{stage}.spv"
-    args = ["-V", "-D", "--hlsl-dx9-compatible", "-S", stage, "-e", "main", "--source-entrypoint", "lantern_main",
-            "-o", spv.name, src.name]  # fmt: skip
+    args = [
+        "-V",
+        "-D",
+        "--hlsl-dx9-compatible",
+        "-S",
+        stage,
+        "-e",
+        "main",
+        "--source-entrypoint",
+        "lantern_main",
+        "-o",
+        spv.name,
+        src.name,
+    ]
     result = _tool(effect, t, p, stage, "glslangValidator", args, work)
     if result.returncode != 0 or not spv.exists():
         raise LanternError(_glslang_diagnostics(effect, p, stage, result.stdout + result.stderr))
@@ -111,8 +124,12 @@ def _glslang(
     val = _tool(effect, t, p, stage, "spirv-val", [spv.name], work)
     if val.returncode != 0:
         message = (val.stdout + val.stderr).strip().splitlines()
-        raise LanternError.at(_stage_coord(p, stage), f"spirv-val rejects the SPIR-V of {_where(effect, t, p, stage)}: "
-                              f"{message[0] if message else 'no message'}", "FX4002")  # fmt: skip
+        raise LanternError.at(
+            _stage_coord(p, stage),
+            f"spirv-val rejects the SPIR-V of {_where(effect, t, p, stage)}: "
+            f"{message[0] if message else 'no message'}",
+            "FX4002",
+        )
     return data
 
 
@@ -176,8 +193,12 @@ def _cross(
     )
     if result.returncode != 0 or not dst.exists():
         message = (result.stdout + result.stderr).strip().splitlines()
-        raise LanternError.at(_stage_coord(p, stage), f"SPIRV-Cross failed on {_where(effect, t, p, stage, dialect)}: "
-                              f"{message[-1] if message else 'no message'}", "FX5001")  # fmt: skip
+        raise LanternError.at(
+            _stage_coord(p, stage),
+            f"SPIRV-Cross failed on {_where(effect, t, p, stage, dialect)}: "
+            f"{message[-1] if message else 'no message'}",
+            "FX5001",
+        )
     return dst.read_text()
 
 
@@ -200,5 +221,9 @@ def _revalidate(
     result = _tool(effect, t, p, "vert", "glslangValidator", [*flags, "-l", *extra, *names], folder)
     if result.returncode != 0:
         lines = [ln.strip() for ln in (result.stdout + result.stderr).splitlines() if "ERROR" in ln]
-        raise LanternError.at(_stage_coord(p, "vert"), f"glslang rejects the {label} of {_where(effect, t, p, 'vert')} "
-                              f"and its pixel stage: {lines[0] if lines else 'link failed'}", "FX5002")  # fmt: skip
+        raise LanternError.at(
+            _stage_coord(p, "vert"),
+            f"glslang rejects the {label} of {_where(effect, t, p, 'vert')} "
+            f"and its pixel stage: {lines[0] if lines else 'link failed'}",
+            "FX5002",
+        )

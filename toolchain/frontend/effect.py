@@ -34,13 +34,32 @@ SUPPORTED_PROFILES = {
 _PROFILE = re.compile(r"^(vs|ps|gs|hs|ds|cs)_(\d+)_(\w+)$", re.IGNORECASE)
 
 _SAMPLER_STATES = {
-    "texture", "minfilter", "magfilter", "mipfilter", "filter", "addressu", "addressv",
-    "addressw", "bordercolor", "maxanisotropy", "mipmaplodbias", "miplodbias", "maxmiplevel",
-    "srgbtexture", "elementindex", "minlod", "maxlod",
-}  # fmt: skip
+    "texture",
+    "minfilter",
+    "magfilter",
+    "mipfilter",
+    "filter",
+    "addressu",
+    "addressv",
+    "addressw",
+    "bordercolor",
+    "maxanisotropy",
+    "mipmaplodbias",
+    "miplodbias",
+    "maxmiplevel",
+    "srgbtexture",
+    "elementindex",
+    "minlod",
+    "maxlod",
+}
 _FILTERS = {"none", "point", "linear", "anisotropic", "pyramidalquad", "gaussianquad"}
-_ADDRESS = {"wrap": "wrap", "clamp": "clamp", "mirror": "mirror", "border": "border",
-            "mirroronce": "mirror_once"}  # fmt: skip
+_ADDRESS = {
+    "wrap": "wrap",
+    "clamp": "clamp",
+    "mirror": "mirror",
+    "border": "border",
+    "mirroronce": "mirror_once",
+}
 
 
 @dataclass
@@ -168,8 +187,8 @@ class _Builder:
                 else:
                     self.uniform(d)
         self.samplers(pending_samplers)
-        for t_index, t in enumerate(e.tree.techniques):
-            self.technique(t, t_index)
+        for t_index, tech in enumerate(e.tree.techniques):
+            self.technique(tech, t_index)
         if not e.techniques and not self.errors:
             self.fail(
                 Coord(e.display, 1, 1), "nothing to compile: the effect has no technique", "FX3001"
@@ -192,9 +211,19 @@ class _Builder:
             return
         default = const_value(d.init) if d.init is not None else None
         self.e.uniforms.append(
-            Uniform(d.coord, d.name, d.type.name, d.array, d.modifiers, d.semantic, d.register,
-                    annotation_values(d.annotations), default, d)
-        )  # fmt: skip
+            Uniform(
+                d.coord,
+                d.name,
+                d.type.name,
+                d.array,
+                d.modifiers,
+                d.semantic,
+                d.register,
+                annotation_values(d.annotations),
+                default,
+                d,
+            )
+        )
 
     def samplers(self, decls: list[ast.Variable]) -> None:
         used: set[int] = set()
@@ -237,7 +266,7 @@ class _Builder:
             "max_anisotropy": 1,
             "mip_lod_bias": 0.0,
             "max_mip_level": 0,
-        }  # fmt: skip  (D3D9's sampler defaults)
+        }
         texture: str | None = None
         textures = {
             v.name
@@ -251,9 +280,7 @@ class _Builder:
                 continue
             v = s.value
             if key == "texture":
-                if isinstance(v, ast.TextureRef):
-                    texture = v.name
-                elif isinstance(v, ast.Name):
+                if isinstance(v, (ast.TextureRef, ast.Name)):
                     texture = v.name
                 else:
                     self.fail(s.coord, "Texture = expects <name> or (name)", "FX3012")
@@ -319,8 +346,12 @@ class _Builder:
                     )
             else:
                 value = const_value(v)
-                name = {"maxanisotropy": "max_anisotropy", "mipmaplodbias": "mip_lod_bias",
-                        "miplodbias": "mip_lod_bias", "maxmiplevel": "max_mip_level"}.get(key, key)  # fmt: skip
+                name = {
+                    "maxanisotropy": "max_anisotropy",
+                    "mipmaplodbias": "mip_lod_bias",
+                    "miplodbias": "mip_lod_bias",
+                    "maxmiplevel": "max_mip_level",
+                }.get(key, key)
                 out[name] = value if value is not None else render_value(v)
         return out, texture
 

@@ -18,21 +18,53 @@ from toolchain.frontend.lexer import EOF, IDENT, NUMBER, STRING, Token
 MAX_DEPTH = 256  # bracket and expression nesting; deeper input is rejected, not recursed into
 
 _STORAGE = {
-    "uniform", "extern", "shared", "static", "const", "volatile", "row_major", "column_major",
-    "inline", "precise", "nointerpolation", "linear", "centroid", "noperspective", "groupshared",
-}  # fmt: skip
-_PARAM_MODS = {"in", "out", "inout", "uniform", "const", "row_major", "column_major",
-               "linear", "centroid", "nointerpolation", "noperspective", "precise"}  # fmt: skip
+    "uniform",
+    "extern",
+    "shared",
+    "static",
+    "const",
+    "volatile",
+    "row_major",
+    "column_major",
+    "inline",
+    "precise",
+    "nointerpolation",
+    "linear",
+    "centroid",
+    "noperspective",
+    "groupshared",
+}
+_PARAM_MODS = {
+    "in",
+    "out",
+    "inout",
+    "uniform",
+    "const",
+    "row_major",
+    "column_major",
+    "linear",
+    "centroid",
+    "nointerpolation",
+    "noperspective",
+    "precise",
+}
 _NUMERIC = re.compile(
     r"^(bool|int|uint|dword|half|float|double|min16float|min10float|min16int|min16uint)([1-4](x[1-4])?)?$"
 )  # noqa: E501
 _OBJECT_TYPES = {
-    "texture": "texture", "texture1d": "texture1D", "texture2d": "texture2D",
-    "texture3d": "texture3D", "texturecube": "textureCUBE",
-    "sampler": "sampler", "sampler1d": "sampler1D", "sampler2d": "sampler2D",
-    "sampler3d": "sampler3D", "samplercube": "samplerCUBE", "sampler_state": "sampler",
+    "texture": "texture",
+    "texture1d": "texture1D",
+    "texture2d": "texture2D",
+    "texture3d": "texture3D",
+    "texturecube": "textureCUBE",
+    "sampler": "sampler",
+    "sampler1d": "sampler1D",
+    "sampler2d": "sampler2D",
+    "sampler3d": "sampler3D",
+    "samplercube": "samplerCUBE",
+    "sampler_state": "sampler",
     "samplerstate": "sampler",
-}  # fmt: skip
+}
 SAMPLER_TYPES = {"sampler", "sampler1D", "sampler2D", "sampler3D", "samplerCUBE"}
 TEXTURE_TYPES = {"texture", "texture1D", "texture2D", "texture3D", "textureCUBE"}
 
@@ -261,9 +293,20 @@ class Parser:
             elif self.at("{") and type_.name in SAMPLER_TYPES:
                 states = self.state_block()
             out.append(
-                ast.Variable(name.coord, mods, type_, name.text, array, semantic, register, annotations,
-                             init, states, (start, start))
-            )  # fmt: skip
+                ast.Variable(
+                    name.coord,
+                    mods,
+                    type_,
+                    name.text,
+                    array,
+                    semantic,
+                    register,
+                    annotations,
+                    init,
+                    states,
+                    (start, start),
+                )
+            )
             if self.at(","):
                 self.advance()
                 name = self.ident("a name")
@@ -455,8 +498,26 @@ class Parser:
             return ast.Call(q.coord, "?:", [cond, a, b])
         return cond
 
-    _PREC = {"||": 1, "&&": 2, "|": 3, "^": 4, "&": 5, "==": 6, "!=": 6, "<": 7, ">": 7, "<=": 7,
-             ">=": 7, "<<": 8, ">>": 8, "+": 9, "-": 9, "*": 10, "/": 10, "%": 10}  # fmt: skip
+    _PREC = {
+        "||": 1,
+        "&&": 2,
+        "|": 3,
+        "^": 4,
+        "&": 5,
+        "==": 6,
+        "!=": 6,
+        "<": 7,
+        ">": 7,
+        "<=": 7,
+        ">=": 7,
+        "<<": 8,
+        ">>": 8,
+        "+": 9,
+        "-": 9,
+        "*": 10,
+        "/": 10,
+        "%": 10,
+    }
 
     # binary : unary { BINOP unary }   (precedence climbing)
     def binary(self, min_prec: int, depth: int) -> ast.Expr:

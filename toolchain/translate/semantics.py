@@ -29,14 +29,22 @@ from __future__ import annotations
 import re
 
 VERTEX_INPUT_LOCATIONS: dict[str, int] = {
-    "POSITION0": 0, "BLENDWEIGHT0": 1, "NORMAL0": 2, "COLOR0": 3, "COLOR1": 4,
-    "BLENDINDICES0": 5, "TANGENT0": 6, "BINORMAL0": 7,
+    "POSITION0": 0,
+    "BLENDWEIGHT0": 1,
+    "NORMAL0": 2,
+    "COLOR0": 3,
+    "COLOR1": 4,
+    "BLENDINDICES0": 5,
+    "TANGENT0": 6,
+    "BINORMAL0": 7,
     **{f"TEXCOORD{n}": 8 + n for n in range(8)},
-}  # fmt: skip
+}
 VARYING_LOCATIONS: dict[str, int] = {
     **{f"TEXCOORD{n}": n for n in range(10)},
-    "COLOR0": 10, "COLOR1": 11, "FOG0": 12,
-}  # fmt: skip
+    "COLOR0": 10,
+    "COLOR1": 11,
+    "FOG0": 12,
+}
 _SEMANTIC = re.compile(r"^([A-Za-z_]+?)(\d*)$")
 _NUMERIC = re.compile(
     r"^(bool|int|uint|dword|half|float|double|min16float|min10float)([1-4])?(?:x([1-4]))?$"

@@ -71,8 +71,14 @@ def signature(effect: Effect, stage: Stage, errors: list[Diagnostic]) -> Signatu
     uniform_params = [p for p in fn.params if "uniform" in p.modifiers]
     args = list(stage.args)
     if len(args) > len(uniform_params):
-        errors.append(Diagnostic(stage.coord, f"{fn.name} takes {len(uniform_params)} uniform parameter(s), "
-                                 f"compile passes {len(args)}", "FX3007"))  # fmt: skip
+        errors.append(
+            Diagnostic(
+                stage.coord,
+                f"{fn.name} takes {len(uniform_params)} uniform parameter(s), "
+                f"compile passes {len(args)}",
+                "FX3007",
+            )
+        )
         return sig
     for p in fn.params:
         if "uniform" in p.modifiers:
@@ -81,8 +87,13 @@ def signature(effect: Effect, stage: Stage, errors: list[Diagnostic]) -> Signatu
             elif p.default is not None:
                 sig.call_args.append(render_value(p.default))
             else:
-                errors.append(Diagnostic(stage.coord, f"compile {fn.name}(...) gives no value for uniform "
-                                         f"parameter {p.name}", "FX3007"))  # fmt: skip
+                errors.append(
+                    Diagnostic(
+                        stage.coord,
+                        f"compile {fn.name}(...) gives no value for uniform parameter {p.name}",
+                        "FX3007",
+                    )
+                )
                 sig.call_args.append("0")
             continue
         direction = "out" if "out" in p.modifiers else "in"
@@ -111,13 +122,29 @@ def signature(effect: Effect, stage: Stage, errors: list[Diagnostic]) -> Signatu
         )
     if fn.return_type.name != "void":
         sig.returns = fn.return_type.name
-        _collect(effect, fn.return_type.name, fn.return_semantic, "r", fn.coord, sig.outputs, errors,
-                 f"the return value of {fn.name}")  # fmt: skip
+        _collect(
+            effect,
+            fn.return_type.name,
+            fn.return_semantic,
+            "r",
+            fn.coord,
+            sig.outputs,
+            errors,
+            f"the return value of {fn.name}",
+        )
     return sig
 
 
-def _collect(effect: Effect, type_name: str, semantic: str | None, path: str, coord: Coord,
-             out: list[Slot], errors: list[Diagnostic], what: str) -> None:  # fmt: skip
+def _collect(
+    effect: Effect,
+    type_name: str,
+    semantic: str | None,
+    path: str,
+    coord: Coord,
+    out: list[Slot],
+    errors: list[Diagnostic],
+    what: str,
+) -> None:
     struct = effect.structs.get(type_name)
     if struct is not None:
         for f in struct.fields:
@@ -167,8 +194,14 @@ def vertex_wrapper(sig: Signature, profile: str, errors: list[Diagnostic]) -> Wr
     seen: set[str] = set()
     for s in sig.inputs:
         if s.semantic not in VERTEX_INPUT_LOCATIONS:
-            errors.append(Diagnostic(s.coord, f"unsupported vertex input semantic {s.semantic} "
-                                     f"(supported: {', '.join(VERTEX_INPUT_LOCATIONS)})", "FX3020"))  # fmt: skip
+            errors.append(
+                Diagnostic(
+                    s.coord,
+                    f"unsupported vertex input semantic {s.semantic} "
+                    f"(supported: {', '.join(VERTEX_INPUT_LOCATIONS)})",
+                    "FX3020",
+                )
+            )
             continue
         if s.semantic in seen:
             errors.append(
@@ -206,8 +239,14 @@ def vertex_wrapper(sig: Signature, profile: str, errors: list[Diagnostic]) -> Wr
             body.append(f"lantern_Position = {s.path};")
             continue
         if s.semantic not in VARYING_LOCATIONS:
-            errors.append(Diagnostic(s.coord, f"unsupported vertex output semantic {s.semantic} "
-                                     f"(supported: POSITION, {', '.join(VARYING_LOCATIONS)})", "FX3020"))  # fmt: skip
+            errors.append(
+                Diagnostic(
+                    s.coord,
+                    f"unsupported vertex output semantic {s.semantic} "
+                    f"(supported: POSITION, {', '.join(VARYING_LOCATIONS)})",
+                    "FX3020",
+                )
+            )
             continue
         _vector_check(s, "vertex output", errors)
         name = f"v_{s.semantic}"
@@ -240,18 +279,26 @@ def pixel_wrapper(sig: Signature, vs: Signature, errors: list[Diagnostic]) -> Wr
             body.append(f"{s.path} = ({s.type})0;  // not a varying in SM2/SM3")
             continue
         if s.semantic not in VARYING_LOCATIONS:
-            errors.append(Diagnostic(s.coord, f"unsupported pixel input semantic {s.semantic} "
-                                     f"(supported: {', '.join(VARYING_LOCATIONS)})", "FX3020"))  # fmt: skip
+            errors.append(
+                Diagnostic(
+                    s.coord,
+                    f"unsupported pixel input semantic {s.semantic} "
+                    f"(supported: {', '.join(VARYING_LOCATIONS)})",
+                    "FX3020",
+                )
+            )
             continue
         src = written.get(s.semantic)
         if src is None:
             have = ", ".join(sorted(written)) or "nothing"
-            errors.append(Diagnostic(
-                s.coord,
-                f"pixel shader {sig.function.name} reads {s.semantic}, but vertex shader "
-                f"{vs.function.name} does not write {s.semantic} (it writes {have})",
-                "FX3023",
-            ))  # fmt: skip
+            errors.append(
+                Diagnostic(
+                    s.coord,
+                    f"pixel shader {sig.function.name} reads {s.semantic}, but vertex shader "
+                    f"{vs.function.name} does not write {s.semantic} (it writes {have})",
+                    "FX3023",
+                )
+            )
             continue
         if s.semantic in seen:
             body.append(f"{s.path} = {_narrow(f'v_{s.semantic}', src, s, errors, sig, vs)};")
@@ -308,11 +355,13 @@ def _narrow(
     have = components(src.type) or 4
     want = components(dst.type) or 4
     if want > have:
-        errors.append(Diagnostic(
-            dst.coord,
-            f"pixel shader {ps.function.name} reads {dst.semantic} as {dst.type}, but vertex shader "
-            f"{vs.function.name} writes only {src.type}",
-            "FX3022",
-        ))  # fmt: skip
+        errors.append(
+            Diagnostic(
+                dst.coord,
+                f"pixel shader {ps.function.name} reads {dst.semantic} as {dst.type}, but vertex shader "
+                f"{vs.function.name} writes only {src.type}",
+                "FX3022",
+            )
+        )
         return name
     return name if want == have else f"{name}.{SWIZZLE[want]}"

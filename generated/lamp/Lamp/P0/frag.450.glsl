@@ -1,0 +1,28 @@
+#version 450
+
+layout(set = 0, binding = 0, std140) uniform Globals
+{
+    layout(row_major) mat4 world;
+    layout(row_major) mat4 viewProjection;
+    vec3 worldLightPos;
+    vec3 cameraPos;
+    float lightPower;
+    float lightBrightness;
+    vec4 lightColor;
+    vec4 lampColor;
+} globals;
+
+layout(set = 0, binding = 1) uniform sampler2D smp0;
+
+layout(location = 0) in vec2 v_TEXCOORD0;
+layout(location = 1) in vec4 v_TEXCOORD1;
+layout(location = 2) in vec3 v_TEXCOORD2;
+layout(location = 0) out vec4 o_COLOR0;
+
+void main()
+{
+    vec3 _162 = v_TEXCOORD1.xyz - globals.worldLightPos;
+    vec4 _178 = texture(smp0, v_TEXCOORD0);
+    o_COLOR0 = fma(_178 * (dot(v_TEXCOORD2, normalize(_162)) * (1.0 - clamp(pow(length(_162), globals.lightPower) * globals.lightBrightness, 0.0, 1.0))), globals.lightColor, (globals.lampColor * 0.5) * _178);
+}
+

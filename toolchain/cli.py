@@ -1,0 +1,185 @@
+"""The ``lantern`` command line.
+
+Exit status: 0 success; 1 shader errors, stale outputs or failed validation;
+2 usage or environment problems (a missing tool or driver, a bad option).
+Heavy modules (numpy, the engines) are imported only by the commands that
+need them, so ``lantern check`` starts fast.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+from typing import NoReturn
+
+from toolchain import __version__
+from toolchain.diagnostics import (
+    Diagnostic,
+    EnvironmentProblem,
+    LanternError,
+    format_diagnostics,
+    sarif_log,
+)
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message: str) -> NoReturn:
+        self.print_usage(sys.stderr)
+        sys.stderr.write(f"lantern: error: {message}\n")
+        raise SystemExit(2)
+
+
+def _common(p: argparse.ArgumentParser) -> None:
+    p.add_argument(
+        "--format", choices=("text", "github", "json"), default="text", help="diagnostics format"
+    )
+    p.add_argument(
+        "--sarif", metavar="FILE", type=Path, help="also write the diagnostics as SARIF 2.1.0"
+    )
+
+
+def make_parser() -> argparse.ArgumentParser:
+    parser = _Parser(prog="lantern", description=__doc__.splitlines()[0] if __doc__ else None)
+    parser.add_argument("--version", action="version", version=f"lantern {__version__}")
+    sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
+    b = sub.add_parser("build", help="compile hlsl/*.fx into generated/")
+    b.add_argument(
+        "--jobs", "-j", type=int, default=None, help="parallel tool processes (default: cores)"
+    )
+    _common(b)
+    c = sub.add_parser("check", help="exit 1 if generated/ differs from what build would write")
+    c.add_argument("--jobs", "-j", type=int, default=None)
+    _common(c)
+    k = sub.add_parser("compile", help="compile one effect from anywhere into DIR")
+    k.add_argument("file", type=Path)
+    k.add_argument("--out", required=True, type=Path)
+    k.add_argument("--jobs", "-j", type=int, default=None)
+    _common(k)
+    v = sub.add_parser("validate", help="render the scenes on gl, vk and ref and write the report")
+    v.add_argument("scenes", nargs="*", metavar="SCENE")
+    v.add_argument("--scene-file", action="append", type=Path, default=[])
+    v.add_argument("--generated", type=Path, help="render the files in DIR as they are")
+    v.add_argument("--backends", default="gl,vk", help="comma-separated: gl, vk")
+    v.add_argument("--gl-context", choices=("auto", "osmesa", "egl"), default="auto")
+    v.add_argument("--report", type=Path, help="report folder (default build/report)")
+    v.add_argument(
+        "--allow-missing",
+        action="append",
+        default=[],
+        choices=("gl", "vk"),
+        help="a backend that cannot start does not fail the run",
+    )
+    v.add_argument("--repeat", type=int, default=1, help=argparse.SUPPRESS)
+    _common(v)
+    sub.add_parser("scenes", help="list the validation scenes, name first")
+    return parser
+
+
+def _emit(diags: list[Diagnostic], fmt: str, sarif: Path | None) -> None:
+    diags = sorted(set(diags), key=lambda d: (d.coord, d.code, d.message))
+    if fmt == "json":
+        sys.stdout.write(format_diagnostics(diags, "json"))
+    elif diags:
+        sys.stderr.write(format_diagnostics(diags, fmt))
+    if sarif is not None:
+        from toolchain.build.builder import write_atomic
+
+        write_atomic(sarif, (json.dumps(sarif_log(diags, __version__), indent=2) + "\n").encode())
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = make_parser().parse_args(argv)
+    try:
+        return _dispatch(args)
+    except LanternError as exc:
+        _emit(exc.diagnostics, getattr(args, "format", "text"), getattr(args, "sarif", None))
+        return 1
+    except EnvironmentProblem as exc:
+        sys.stderr.write(f"lantern: error: {exc} [{exc.code}]\n")
+        return 2
+    except KeyboardInterrupt:
+        sys.stderr.write("lantern: interrupted\n")
+        return 130
+
+
+def _dispatch(args: argparse.Namespace) -> int:
+    from toolchain.config import load_config
+
+    if args.command == "compile":
+        return _compile(args)
+    config = load_config()
+    if args.command in ("build", "check"):
+        return _build_or_check(args, config.source, config.output)
+    if args.command == "scenes":
+        from toolchain.scenes.loader import list_scenes
+
+        for line in list_scenes(config):
+            print(line)
+        return 0
+    if args.command == "validate":
+        from toolchain.validate.run import run_validate
+
+        return run_validate(args, config)
+    raise EnvironmentProblem(f"unknown command {args.command}", "FX9000")
+
+
+def _build_or_check(args: argparse.Namespace, source: Path, output: Path) -> int:
+    from toolchain.build import builder
+    from toolchain.frontend.source import display_path
+
+    if args.jobs is not None and args.jobs < 1:
+        raise EnvironmentProblem("--jobs must be at least 1", "FX9000")
+    if not source.is_dir():
+        raise EnvironmentProblem(f"source folder {display_path(source)} does not exist", "FX9011")
+    if args.command == "build":
+        plan, changed = builder.build(source, output, args.jobs)
+        if plan.diagnostics:
+            raise LanternError(plan.diagnostics)
+        _emit([], args.format, args.sarif)
+        if args.format != "json":
+            out = display_path(output)
+            n = len(builder.effect_files(source))
+            what = f"{len(changed)} file(s) written" if changed else "up to date"
+            print(
+                f"lantern: {n} effect(s), {len(plan.compiled)} compiled, {out}/ {what}",
+                file=sys.stderr,
+            )
+            for rel in changed:
+                print(f"  {out}/{rel}", file=sys.stderr)
+        return 0
+    plan, diff = builder.check(source, output, args.jobs)
+    if plan.diagnostics:
+        raise LanternError(plan.diagnostics)
+    out = display_path(output)
+    problems = [(f"{out}/{r}", "stale") for r in diff.stale]
+    problems += [(f"{out}/{r}", "missing") for r in diff.missing]
+    problems += [(f"{out}/{r}", "extra") for r in diff.extra]
+    from toolchain.diagnostics import Coord
+
+    diags = [
+        Diagnostic(Coord(path, 1, 1), f"{kind}: run `lantern build`", "FX0001")
+        for path, kind in problems
+    ]
+    _emit(diags, args.format, args.sarif)
+    if args.format != "json" and not problems:
+        print(f"lantern: {out}/ is up to date", file=sys.stderr)
+    return 1 if problems else 0
+
+
+def _compile(args: argparse.Namespace) -> int:
+    from toolchain.build import builder
+
+    path: Path = args.file
+    if not path.is_file():
+        raise EnvironmentProblem(f"{path}: no such file", "FX9011")
+    plan, changed = builder.build_one(path.resolve(), args.out.resolve(), args.jobs)
+    if plan.diagnostics:
+        raise LanternError(plan.diagnostics)
+    _emit([], args.format, args.sarif)
+    print(
+        f"lantern: {path} compiled into {args.out}/ ({len(changed)} file(s) written)",
+        file=sys.stderr,
+    )
+    return 0

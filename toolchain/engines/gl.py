@@ -1,0 +1,636 @@
+"""The ``gl`` engine: renders a DrawCall with OpenGL through moderngl on Mesa.
+
+GL-specific conventions (see base.py for the shared contract):
+
+* Readback flip.  glReadPixels returns the bottom row first (window y grows
+  upwards), so the image is flipped once after readback; ``Frame.rgba`` row 0
+  is then clip-space y = +1, as the contract demands.  Nothing else flips.
+* Texture rows.  ``Texture.rgba`` is uploaded as-is: GL puts the first row
+  of client memory at t = 0, which is D3D's v = 0, i.e. row 0 = top.  The
+  readback flip above and this are independent, so no flip happens here.
+* Depth.  D3D clip-space z is in [0, w]; GL's is [-w, w].  spirv-cross's
+  ``--fixup-clipspace`` already appends ``gl_Position.z = 2z - w`` to the
+  vertex shader, so this engine does no remap: it uses GL's default depth
+  range [0, 1], which turns the remapped z back into the D3D depth value.
+* Profiles.  Dialect "330" (and any GLSL >= 140) runs on a core 3.3+
+  context, "120" (GLSL < 140) on a compatibility context, as real drivers
+  that ship such shaders would.  Both contexts are made at ``open()``.
+* Contexts.  ``context="osmesa"`` uses :mod:`toolchain.engines.osmesa`
+  (ctypes, no glcontext backend exists); ``"egl"`` uses glcontext's EGL
+  backend (what ``moderngl`` ``backend="egl"`` runs) for the core profile and
+  a small ctypes EGL context here for the compatibility profile, because
+  glcontext only ever asks EGL for core profiles.  ``"auto"`` prefers
+  OSMesa and falls back to EGL, recording why in ``details["context_reason"]``.
+  Every GL call happens between make-current and release (``with ctx:``):
+  OSMesa and Mesa's EGL share one libglapi "current context" slot.
+"""
+
+from __future__ import annotations
+
+import ctypes
+import os
+import re
+from dataclasses import dataclass
+from typing import Any, Literal, Protocol
+
+import moderngl
+import numpy as np
+
+from toolchain.engines.base import DrawCall, EngineInfo, EngineUnavailable, Frame, Texture
+
+Profile = Literal["core", "compat"]
+
+GL_NO_ERROR = "GL_NO_ERROR"
+
+# Raw GL enums for state moderngl does not expose.
+GL_DITHER = 0x0BD0
+GL_TEXTURE_MAG_FILTER = 0x2800
+GL_TEXTURE_MIN_FILTER = 0x2801
+GL_TEXTURE_WRAP_S = 0x2802
+GL_TEXTURE_WRAP_T = 0x2803
+GL_TEXTURE_BORDER_COLOR = 0x1004
+GL_NEAREST = 0x2600
+GL_LINEAR = 0x2601
+GL_REPEAT = 0x2901
+GL_CLAMP_TO_EDGE = 0x812F
+GL_CLAMP_TO_BORDER = 0x812D
+GL_MIRRORED_REPEAT = 0x8370
+GL_FRAMEBUFFER = 0x8D40
+GL_DEPTH_ATTACHMENT = 0x8D00
+GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE = 0x8216
+
+# mip_filter is ignored: the contract renders mip "none" only, so the
+# minification filter never samples a mip chain.
+_FILTERS = {"point": GL_NEAREST, "linear": GL_LINEAR}
+_ADDRESS = {
+    "wrap": GL_REPEAT,
+    "clamp": GL_CLAMP_TO_EDGE,
+    "mirror": GL_MIRRORED_REPEAT,
+    "border": GL_CLAMP_TO_BORDER,
+}
+
+# moderngl wants GL 3.3 entry points (VAOs, UBOs, sampler objects) in both profiles.
+_GL_MAJOR, _GL_MINOR = 3, 3
+
+
+class Loader(Protocol):
+    """What moderngl's ``create_context(context=...)`` needs from a context provider."""
+
+    def load_opengl_function(self, name: str) -> int: ...
+
+    def release(self) -> None: ...
+
+    def __enter__(self) -> Any: ...
+
+    def __exit__(self, *args: Any) -> Any: ...
+
+
+def profile_for_dialect(dialect: str) -> Profile:
+    """GLSL < 140 needs the compatibility profile; everything newer runs on core."""
+    digits = re.match(r"\d+", dialect)
+    if digits is None:
+        raise ValueError(f"not a GLSL version: {dialect!r}")
+    return "compat" if int(digits.group()) < 140 else "core"
+
+
+def parse_mesa_version(version: str) -> str:
+    """'4.5 (Core Profile) Mesa 22.3.6' -> '22.3.6' ('' when not Mesa)."""
+    found = re.search(r"Mesa (\d+\.\d+(?:\.\d+)?(?:-\w+)?)", version)
+    return found.group(1) if found else ""
+
+
+def parse_llvm_version(renderer: str) -> str:
+    """'llvmpipe (LLVM 15.0.6, 256 bits)' -> '15.0.6' ('' when absent)."""
+    found = re.search(r"LLVM (\d+(?:\.\d+)*)", renderer)
+    return found.group(1) if found else ""
+
+
+# -- EGL compatibility-profile context ------------------------------------
+
+EGL_NONE = 0x3038
+EGL_SURFACE_TYPE = 0x3033
+EGL_PBUFFER_BIT = 0x0001
+EGL_RENDERABLE_TYPE = 0x3040
+EGL_OPENGL_BIT = 0x0008
+EGL_BLUE_SIZE = 0x3022
+EGL_GREEN_SIZE = 0x3023
+EGL_RED_SIZE = 0x3024
+EGL_DEPTH_SIZE = 0x3025
+EGL_OPENGL_API = 0x30A2
+EGL_CONTEXT_MAJOR_VERSION = 0x3098
+EGL_CONTEXT_MINOR_VERSION = 0x30FB
+EGL_CONTEXT_OPENGL_PROFILE_MASK = 0x30FD
+EGL_CONTEXT_OPENGL_COMPATIBILITY_PROFILE_BIT = 0x0002
+EGL_PLATFORM_DEVICE_EXT = 0x313F
+
+_vp = ctypes.c_void_p
+_int = ctypes.c_int32
+_uint = ctypes.c_uint32
+
+
+class EGLCompatContext:
+    """A surfaceless EGL compatibility-profile context, usable as a moderngl loader.
+
+    It picks the display exactly as glcontext's EGL backend does (EGL device
+    ``GLCONTEXT_DEVICE_INDEX``, default 0, same config attributes) so the core
+    and compatibility contexts run on the same device.  The display is never
+    terminated: glcontext's context may share it.
+    """
+
+    def __init__(self, major: int = _GL_MAJOR, minor: int = _GL_MINOR) -> None:
+        try:
+            lib = ctypes.CDLL("libEGL.so.1")
+        except OSError as exc:
+            raise EngineUnavailable(f"libEGL.so.1 is not loadable: {exc}") from exc
+        self._lib = lib
+        gpa = lib.eglGetProcAddress
+        gpa.restype = _vp
+        gpa.argtypes = [ctypes.c_char_p]
+        self._gpa = gpa
+
+        def ext(name: str, restype: Any, *argtypes: Any) -> Any:
+            address = gpa(name.encode("ascii"))
+            if not address:
+                raise EngineUnavailable(f"EGL has no {name}")
+            return ctypes.CFUNCTYPE(restype, *argtypes)(address)
+
+        def core(name: str, restype: Any, *argtypes: Any) -> Any:
+            fn = getattr(lib, name)
+            fn.restype = restype
+            fn.argtypes = list(argtypes)
+            return fn
+
+        query_devices = ext(
+            "eglQueryDevicesEXT", _uint, _int, ctypes.POINTER(_vp), ctypes.POINTER(_int)
+        )
+        platform_display = ext("eglGetPlatformDisplayEXT", _vp, _uint, _vp, _vp)
+        initialize = core("eglInitialize", _uint, _vp, _vp, _vp)
+        choose_config = core(
+            "eglChooseConfig",
+            _uint,
+            _vp,
+            ctypes.POINTER(_int),
+            ctypes.POINTER(_vp),
+            _int,
+            ctypes.POINTER(_int),
+        )
+        bind_api = core("eglBindAPI", _uint, _uint)
+        create_context = core("eglCreateContext", _vp, _vp, _vp, _vp, ctypes.POINTER(_int))
+        self._make_current = core("eglMakeCurrent", _uint, _vp, _vp, _vp, _vp)
+        self._destroy_context = core("eglDestroyContext", _uint, _vp, _vp)
+        get_error = core("eglGetError", _int)
+
+        index = int(os.environ.get("GLCONTEXT_DEVICE_INDEX", "0"))
+        count = _int(0)
+        if not query_devices(0, None, ctypes.byref(count)) or count.value <= index:
+            raise EngineUnavailable(f"EGL device {index} not found ({count.value} devices)")
+        devices = (_vp * count.value)()
+        query_devices(count.value, devices, ctypes.byref(count))
+        display = platform_display(EGL_PLATFORM_DEVICE_EXT, devices[index], None)
+        if not display or not initialize(display, None, None):
+            raise EngineUnavailable(f"eglInitialize failed (0x{get_error():x})")
+        config_attribs = [
+            EGL_SURFACE_TYPE,
+            EGL_PBUFFER_BIT,
+            EGL_BLUE_SIZE,
+            8,
+            EGL_GREEN_SIZE,
+            8,
+            EGL_RED_SIZE,
+            8,
+            EGL_DEPTH_SIZE,
+            8,
+            EGL_RENDERABLE_TYPE,
+            EGL_OPENGL_BIT,
+            EGL_NONE,
+        ]
+        config = _vp()
+        n_configs = _int(0)
+        if (
+            not choose_config(
+                display,
+                (_int * len(config_attribs))(*config_attribs),
+                ctypes.byref(config),
+                1,
+                ctypes.byref(n_configs),
+            )
+            or n_configs.value < 1
+        ):
+            raise EngineUnavailable(f"eglChooseConfig failed (0x{get_error():x})")
+        if not bind_api(EGL_OPENGL_API):
+            raise EngineUnavailable(f"eglBindAPI(EGL_OPENGL_API) failed (0x{get_error():x})")
+        context_attribs = [
+            EGL_CONTEXT_MAJOR_VERSION,
+            major,
+            EGL_CONTEXT_MINOR_VERSION,
+            minor,
+            EGL_CONTEXT_OPENGL_PROFILE_MASK,
+            EGL_CONTEXT_OPENGL_COMPATIBILITY_PROFILE_BIT,
+            EGL_NONE,
+        ]
+        handle = create_context(
+            display, config, None, (_int * len(context_attribs))(*context_attribs)
+        )
+        if not handle:
+            raise EngineUnavailable(
+                f"eglCreateContext (compatibility {major}.{minor}) failed (0x{get_error():x})"
+            )
+        self._display: int = display
+        self._handle: int | None = handle
+        self.__enter__()
+
+    def load_opengl_function(self, name: str) -> int:
+        # Mesa implements EGL_KHR_get_all_proc_addresses: core entry points too.
+        return int(self._gpa(name.encode("ascii")) or 0)
+
+    def load(self, name: str) -> int:
+        return self.load_opengl_function(name)
+
+    def __enter__(self) -> EGLCompatContext:
+        if self._handle is None:
+            raise RuntimeError("the EGL context was released")
+        if not self._make_current(self._display, None, None, self._handle):
+            raise RuntimeError("eglMakeCurrent failed")
+        return self
+
+    def __exit__(self, *args: object) -> None:
+        # moderngl calls this with no arguments, so no fixed (type, value, tb).
+        self._make_current(self._display, None, None, None)
+
+    def release(self) -> None:
+        if self._handle is not None:
+            self._destroy_context(self._display, self._handle)
+            self._handle = None
+
+
+# -- raw GL entry points moderngl lacks ------------------------------------
+
+
+class _RawGL:
+    """The few GL functions called directly (mirrored wrap, border colour, dither)."""
+
+    def __init__(self, loader: Loader) -> None:
+        def fn(name: str, restype: Any, *argtypes: Any) -> Any:
+            address = loader.load_opengl_function(name)
+            if not address:
+                raise EngineUnavailable(f"GL entry point {name} not found")
+            return ctypes.CFUNCTYPE(restype, *argtypes)(address)
+
+        self.disable = fn("glDisable", None, _uint)
+        self.sampler_parameteri = fn("glSamplerParameteri", None, _uint, _uint, _int)
+        self.sampler_parameterfv = fn(
+            "glSamplerParameterfv", None, _uint, _uint, ctypes.POINTER(ctypes.c_float)
+        )
+        self.get_framebuffer_attachment_parameteriv = fn(
+            "glGetFramebufferAttachmentParameteriv", None, _uint, _uint, _uint, ctypes.POINTER(_int)
+        )
+
+
+@dataclass
+class _Context:
+    profile: Profile
+    loader: Loader
+    mgl: Any  # moderngl.Context
+    raw: _RawGL
+    # A 1x1 framebuffer that lives as long as the context.  moderngl rebinds
+    # "the current framebuffer" after creating another; if that one had been
+    # deleted, core profiles raise GL_INVALID_OPERATION.  So every render
+    # binds this one again before deleting its own.
+    home: Any = None
+
+    def release(self) -> None:
+        # moderngl's release calls loader.release(), which destroys the GL
+        # context (glcontext's is not idempotent, so it is not called again).
+        # moderngl deletes its own objects first, so the context must be current.
+        with self.loader:
+            self.mgl.release()
+
+
+def _make_loader(kind: Literal["osmesa", "egl"], profile: Profile) -> Loader:
+    if kind == "osmesa":
+        from toolchain.engines.osmesa import OSMesaContext
+
+        return OSMesaContext(profile, _GL_MAJOR, _GL_MINOR)
+    if profile == "compat":
+        return EGLCompatContext(_GL_MAJOR, _GL_MINOR)
+    try:
+        import glcontext
+
+        # Exactly what moderngl.create_context(backend="egl") builds internally;
+        # built here so the engine holds the loader for raw GL calls.
+        backend = glcontext.get_backend_by_name("egl")
+        loader: Loader = backend(glversion=_GL_MAJOR * 100 + _GL_MINOR * 10, mode="standalone")
+    except Exception as exc:  # glcontext raises a bare Exception with EGL's error code
+        raise EngineUnavailable(f"EGL core context failed: {exc}") from exc
+    return loader
+
+
+def _open_context(kind: Literal["osmesa", "egl"], profile: Profile) -> _Context:
+    loader = _make_loader(kind, profile)
+    try:
+        # The stub types **settings as dicts; moderngl really forwards a loader object.
+        create: Any = moderngl.create_context
+        with loader:
+            ctx = create(require=_GL_MAJOR * 100 + _GL_MINOR * 10, standalone=True, context=loader)
+            home = ctx.simple_framebuffer((1, 1), components=4)
+            home.use()
+        return _Context(profile, loader, ctx, _RawGL(loader), home)
+    except EngineUnavailable:
+        loader.release()
+        raise
+    except Exception as exc:
+        loader.release()
+        raise EngineUnavailable(
+            f"moderngl could not use the {kind} {profile} context: {exc}"
+        ) from exc
+
+
+class GLEngine:
+    """OpenGL engine on Mesa.  ``context`` is "osmesa", "egl" or "auto"."""
+
+    name = "gl"
+
+    def __init__(self, context: str = "auto") -> None:
+        if context not in ("osmesa", "egl", "auto"):
+            raise ValueError(f"context must be 'osmesa', 'egl' or 'auto', not {context!r}")
+        self.context: str = context
+        self._contexts: dict[Profile, _Context] = {}
+        self._kind: str = ""  # the context actually opened: "osmesa" or "egl"
+        self._info: EngineInfo | None = None
+
+    # -- lifecycle -------------------------------------------------------
+
+    def open(self) -> EngineInfo:
+        if self._info is not None:
+            return self._info
+        if self.context == "auto":
+            reason = self._open_auto()
+        else:
+            reason = f"requested {self.context}"
+            self._open_all("osmesa" if self.context == "osmesa" else "egl")
+        try:
+            self._info = self._describe(reason)
+        except BaseException:
+            self._close_contexts()
+            raise
+        return self._info
+
+    def close(self) -> None:
+        self._close_contexts()
+        self._info = None
+
+    def __enter__(self) -> GLEngine:
+        self.open()
+        return self
+
+    def __exit__(self, *args: object) -> None:
+        self.close()
+
+    def _open_auto(self) -> str:
+        """OSMesa if it loads and works, else EGL; returns why (nothing is printed)."""
+        from toolchain.engines import osmesa
+
+        ok, why = osmesa.available()
+        if ok:
+            try:
+                self._open_all("osmesa")
+                return f"auto: OSMesa ({why})"
+            except EngineUnavailable as exc:
+                why = f"OSMesa failed ({exc})"
+        try:
+            self._open_all("egl")
+        except EngineUnavailable as exc:
+            raise EngineUnavailable(f"no GL context: {why}; EGL failed ({exc})") from exc
+        return f"auto: {why}; using EGL"
+
+    def _open_all(self, kind: Literal["osmesa", "egl"]) -> None:
+        try:
+            for profile in ("core", "compat"):
+                self._contexts[profile] = _open_context(kind, profile)
+        except BaseException:
+            self._close_contexts()
+            raise
+        self._kind = kind
+
+    def _close_contexts(self) -> None:
+        contexts, self._contexts = self._contexts, {}
+        for c in contexts.values():
+            c.release()
+
+    def _describe(self, reason: str) -> EngineInfo:
+        details: dict[str, str] = {"context": self._kind, "context_reason": reason}
+        infos: dict[Profile, dict[str, Any]] = {}
+        for profile, c in self._contexts.items():
+            with c.mgl:
+                infos[profile] = dict(c.mgl.info)
+                details[f"depth_bits_{profile}"] = str(self._depth_bits(c))
+                _check_error(c.mgl, f"while opening the {profile} context")
+            details[f"GL_VERSION_{profile}"] = str(infos[profile]["GL_VERSION"])
+            details[f"GL_RENDERER_{profile}"] = str(infos[profile]["GL_RENDERER"])
+        info = infos["core"]
+        renderer, version = str(info["GL_RENDERER"]), str(info["GL_VERSION"])
+        details.update(
+            {
+                "profiles": "330=core,120=compat",
+                "GL_VENDOR": str(info["GL_VENDOR"]),
+                "mesa": parse_mesa_version(version),
+                "llvm": parse_llvm_version(renderer),
+                "GL_SUBPIXEL_BITS": str(info["GL_SUBPIXEL_BITS"]),
+                "GL_MAX_TEXTURE_SIZE": str(info["GL_MAX_TEXTURE_SIZE"]),
+            }
+        )
+        return EngineInfo(engine="gl", renderer=renderer, version=version, details=details)
+
+    @staticmethod
+    def _depth_bits(c: _Context) -> int:
+        """Depth bits of the FBO setup render() uses (the contract asks for 24)."""
+        color = c.mgl.renderbuffer((1, 1), 4, dtype="f1")
+        depth = c.mgl.depth_renderbuffer((1, 1))
+        fbo = c.mgl.framebuffer([color], depth)
+        try:
+            fbo.use()
+            bits = _int(0)
+            c.raw.get_framebuffer_attachment_parameteriv(
+                GL_FRAMEBUFFER,
+                GL_DEPTH_ATTACHMENT,
+                GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE,
+                ctypes.byref(bits),
+            )
+            return int(bits.value)
+        finally:
+            c.home.use()
+            fbo.release()
+            depth.release()
+            color.release()
+
+    # -- rendering ---------------------------------------------------------
+
+    def render(self, draw: DrawCall) -> Frame:
+        if self._info is None:
+            raise RuntimeError("GLEngine.render() called before open()")
+        try:
+            sources = draw.glsl[draw.dialect]
+        except KeyError:
+            raise ValueError(
+                f"DrawCall has no GLSL for dialect {draw.dialect!r} (has {sorted(draw.glsl)})"
+            ) from None
+        c = self._contexts[profile_for_dialect(draw.dialect)]
+        with c.mgl:
+            return self._render(c, draw, sources)
+
+    def _render(self, c: _Context, draw: DrawCall, sources: dict[str, str]) -> Frame:
+        ctx = c.mgl
+        _check_error(ctx, "before render")
+        owned: list[Any] = []  # every GL object made here, released in reverse
+        try:
+            try:
+                program = ctx.program(
+                    vertex_shader=sources["vert"], fragment_shader=sources["frag"]
+                )
+            except moderngl.Error as exc:
+                raise RuntimeError(
+                    f"GLSL {draw.dialect} program failed to compile/link:\n{exc}"
+                ) from exc
+            owned.append(program)
+
+            width, height = int(draw.width), int(draw.height)
+            color = ctx.renderbuffer((width, height), 4, dtype="f1")  # RGBA8
+            owned.append(color)
+            depth = ctx.depth_renderbuffer((width, height))  # DEPTH_COMPONENT24
+            owned.append(depth)
+            fbo = ctx.framebuffer([color], depth)
+            owned.append(fbo)
+            fbo.use()
+            ctx.viewport = (0, 0, width, height)
+            ctx.scissor = None
+            ctx.enable_only(moderngl.DEPTH_TEST)  # also: no blending, no culling
+            ctx.depth_func = "<"
+            # Dithering is on by default in GL; it must not perturb exact values.
+            c.raw.disable(GL_DITHER)
+            fbo.depth_mask = True
+            fbo.color_mask = (True, True, True, True)
+            fbo.clear(*draw.clear_color, depth=1.0)
+
+            content = self._vertex_buffers(ctx, program, draw, owned)
+            self._uniforms(ctx, program, draw.uniform_block, owned)
+            for texture in draw.textures:
+                self._texture(c, program, texture, owned)
+
+            indices = np.ascontiguousarray(draw.indices, dtype=np.uint32).reshape(-1)
+            n_vertices = _vertex_count(draw)
+            if indices.size and int(indices.max()) >= n_vertices:
+                # GL does not bounds-check; llvmpipe would read past the buffer.
+                raise ValueError(f"index {int(indices.max())} out of range ({n_vertices} vertices)")
+            if indices.size:
+                ibo = ctx.buffer(indices.tobytes())
+                owned.append(ibo)
+                vao = ctx.vertex_array(program, content, ibo, index_element_size=4)
+                owned.append(vao)
+                vao.render(moderngl.TRIANGLES, vertices=int(indices.size))
+
+            data = fbo.read(components=4, alignment=1, dtype="f1")
+            _check_error(ctx, "after render")
+        finally:
+            c.home.use()
+            for obj in reversed(owned):
+                obj.release()
+        rows = np.frombuffer(data, dtype=np.uint8).reshape(height, width, 4)
+        return Frame(rgba=np.ascontiguousarray(rows[::-1]))  # GL reads bottom row first
+
+    @staticmethod
+    def _vertex_buffers(
+        ctx: Any, program: Any, draw: DrawCall, owned: list[Any]
+    ) -> list[tuple[Any, str, str]]:
+        content: list[tuple[Any, str, str]] = []
+        for attr in draw.attributes:
+            member = program.get(attr.name, None)
+            if not isinstance(member, moderngl.Attribute):
+                continue  # not in the shader, or the linker optimised it away
+            if profile_for_dialect(draw.dialect) == "core" and member.location != attr.location:
+                # GLSL 330 carries explicit locations; a mismatch means the GLSL
+                # and the SPIR-V the manifest reflects disagree.
+                raise RuntimeError(
+                    f"{attr.name} is at location {member.location} in the GLSL, "
+                    f"{attr.location} in the manifest"
+                )
+            try:
+                values = draw.vertices[attr.semantic]
+            except KeyError:
+                raise ValueError(f"no vertex data for {attr.semantic}") from None
+            array = np.ascontiguousarray(values, dtype=np.float32)
+            array = array.reshape(array.shape[0], -1)
+            if array.shape[1] != attr.components:
+                raise ValueError(
+                    f"{attr.semantic}: {array.shape[1]} components, manifest says {attr.components}"
+                )
+            buffer = ctx.buffer(array.tobytes())
+            owned.append(buffer)
+            content.append((buffer, f"{attr.components}f", attr.name))
+        return content
+
+    @staticmethod
+    def _uniforms(ctx: Any, program: Any, blob: bytes, owned: list[Any]) -> None:
+        member = program.get("Globals", None)
+        if isinstance(member, moderngl.UniformBlock):
+            # GLSL 330: a std140 block.  The binding is set explicitly, not
+            # trusted to layout(binding=) (GL 4.2 / ARB_shading_language_420pack).
+            size = max(int(member.size), len(blob))
+            size = -(-size // 16) * 16
+            ubo = ctx.buffer(blob.ljust(size, b"\0"))
+            owned.append(ubo)
+            member.binding = 0
+            ubo.bind_to_uniform_block(0)
+        elif isinstance(member, moderngl.Uniform):
+            # GLSL 120: uniform vec4 Globals[N].  The linker may trim unused
+            # trailing elements, so write exactly what is still there.
+            size = int(member.array_length) * 16
+            member.write(blob[:size].ljust(size, b"\0"))
+        # Absent: the shaders read no uniforms (or all were optimised away).
+
+    @staticmethod
+    def _texture(c: _Context, program: Any, texture: Texture, owned: list[Any]) -> None:
+        ctx, raw = c.mgl, c.raw
+        rgba = np.ascontiguousarray(texture.rgba, dtype=np.uint8)
+        if rgba.ndim != 3 or rgba.shape[2] != 4:
+            raise ValueError(f"{texture.sampler}: texture must be (H, W, 4), got {rgba.shape}")
+        height, width = int(rgba.shape[0]), int(rgba.shape[1])
+        # Row 0 first, unflipped: GL's t = 0 is the first row, i.e. D3D's v = 0.
+        tex = ctx.texture((width, height), 4, data=rgba.tobytes(), alignment=1, dtype="f1")
+        owned.append(tex)
+        try:
+            params = (
+                (GL_TEXTURE_MIN_FILTER, _FILTERS[texture.min_filter]),
+                (GL_TEXTURE_MAG_FILTER, _FILTERS[texture.mag_filter]),
+                (GL_TEXTURE_WRAP_S, _ADDRESS[texture.address_u]),
+                (GL_TEXTURE_WRAP_T, _ADDRESS[texture.address_v]),
+            )
+        except KeyError as exc:
+            raise ValueError(f"{texture.sampler}: unknown filter/address mode {exc}") from None
+        # A sampler object overrides the texture's own state; moderngl's
+        # Sampler knows no MIRRORED_REPEAT, so its parameters are set raw.
+        sampler = ctx.sampler()
+        owned.append(sampler)
+        # moderngl 5.13's Sampler lacks the public ``glo`` its other objects have.
+        name = int(getattr(sampler, "glo", None) or sampler._glo)
+        for pname, value in params:
+            raw.sampler_parameteri(name, pname, value)
+        border = (ctypes.c_float * 4)(*texture.border_color)
+        raw.sampler_parameterfv(name, GL_TEXTURE_BORDER_COLOR, border)
+        tex.use(location=texture.binding)
+        sampler.use(location=texture.binding)
+        member = program.get(texture.sampler, None)
+        if isinstance(member, moderngl.Uniform):
+            member.value = texture.binding
+
+
+def _vertex_count(draw: DrawCall) -> int:
+    counts = {int(np.asarray(v).shape[0]) for v in draw.vertices.values()}
+    if len(counts) > 1:
+        raise ValueError(f"vertex streams differ in length: {sorted(counts)}")
+    return counts.pop() if counts else 0
+
+
+def _check_error(ctx: Any, when: str) -> None:
+    error = str(ctx.error)
+    if error != GL_NO_ERROR:
+        raise RuntimeError(f"GL error {when}: {error}")
