@@ -6,6 +6,11 @@ SPIRV-Cross writes each dialect, and glslang re-validates every dialect at
 its own version and profile, linking the two stages.  Mesa links GLSL 330
 stages whose varying names differ without a word, so the vertex outputs and
 fragment inputs are also compared by name here.
+
+GLSL ES 100 has no array constructors, so the constant arrays SPIRV-Cross
+writes as ``const T name[N] = T[](...)`` (an HLSL ``static const`` table)
+become plain globals filled element by element at the start of ``main``
+(``es100_array_constants``); glslang re-validates the result like any other.
 """
 
 from __future__ import annotations
@@ -199,7 +204,56 @@ def _cross(
             f"{message[-1] if message else 'no message'}",
             "FX5001",
         )
-    return dst.read_text()
+    text = dst.read_text()
+    return es100_array_constants(text) if dialect == "100es" else text
+
+
+_CONST_ARRAY = re.compile(
+    r"^const (?P<decl>(?:(?:lowp|mediump|highp) )?(?P<type>\w+) (?P<name>\w+)\[(?P<n>\d+)\])"
+    r" = (?P=type)\[\]\((?P<args>.*)\);$"
+)
+
+
+def _split_args(text: str) -> list[str]:
+    parts: list[str] = []
+    depth = 0
+    start = 0
+    for i, ch in enumerate(text):
+        if ch in "([":
+            depth += 1
+        elif ch in ")]":
+            depth -= 1
+        elif ch == "," and depth == 0:
+            parts.append(text[start:i].strip())
+            start = i + 1
+    parts.append(text[start:].strip())
+    return parts
+
+
+def es100_array_constants(text: str) -> str:
+    """Rewrite global constant arrays, which GLSL ES 100 cannot initialise, as globals
+    assigned element by element when ``main`` starts."""
+    lines = text.split("\n")
+    inits: list[str] = []
+    for i, line in enumerate(lines):
+        m = _CONST_ARRAY.match(line)
+        if not m:
+            continue
+        args = _split_args(m.group("args"))
+        if len(args) != int(m.group("n")):
+            continue
+        lines[i] = f"{m.group('decl')};"
+        inits.extend(f"    {m.group('name')}[{k}] = {a};" for k, a in enumerate(args))
+    if not inits:
+        return text
+    try:
+        at = lines.index("void main()") + 2
+    except ValueError:
+        return text
+    if lines[at - 1] != "{":
+        return text
+    lines[at:at] = inits
+    return "\n".join(lines)
 
 
 def _revalidate(

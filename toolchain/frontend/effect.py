@@ -160,6 +160,33 @@ def render_value(e: ast.Expr) -> str:
     return "?"
 
 
+def _combined_filter(text: str) -> dict[str, str] | None:
+    """The D3D10 ``Filter`` names: ``MIN_MAG_MIP_LINEAR``, ``MIN_POINT_MAG_MIP_LINEAR``,
+    ``MIN_MAG_LINEAR_MIP_POINT``, ``ANISOTROPIC`` (each with an optional
+    ``COMPARISON_`` prefix) -> min/mag/mip filters; None if not such a name."""
+    words = text.upper().split("_")
+    if words[:1] == ["COMPARISON"]:
+        words = words[1:]
+    if words == ["ANISOTROPIC"]:
+        return {"min_filter": "linear", "mag_filter": "linear", "mip_filter": "linear"}
+    out: dict[str, str] = {}
+    pending: list[str] = []
+    for w in words:
+        if w in ("MIN", "MAG", "MIP"):
+            key = f"{w.lower()}_filter"
+            if key in out or key in pending:
+                return None
+            pending.append(key)
+        elif w in ("POINT", "LINEAR") and pending:
+            out.update((k, w.lower()) for k in pending)
+            pending = []
+        else:
+            return None
+    if pending or list(out) != ["min_filter", "mag_filter", "mip_filter"]:
+        return None
+    return out
+
+
 class _Builder:
     def __init__(self, effect: Effect) -> None:
         self.e = effect
@@ -310,18 +337,16 @@ class _Builder:
                     }[key]
                 ] = word
             elif key == "filter":
-                word = render_value(v).upper()
-                m = re.fullmatch(r"(?:COMPARISON_)?MIN_(\w+?)_MAG_(\w+?)_MIP_(\w+)", word)
-                if word == "ANISOTROPIC":
-                    out.update(min_filter="linear", mag_filter="linear", mip_filter="linear")
-                elif m:
-                    out.update(
-                        min_filter=m.group(1).lower(),
-                        mag_filter=m.group(2).lower(),
-                        mip_filter=m.group(3).lower(),
-                    )  # noqa: E501
-                else:
-                    self.fail(v.coord, f"bad Filter value {render_value(v)}", "FX3012")
+                filters = _combined_filter(render_value(v))
+                if filters is None:
+                    self.fail(
+                        v.coord,
+                        f"bad Filter value {render_value(v)} (expected a D3D10 name such as "
+                        "MIN_MAG_MIP_LINEAR, MIN_LINEAR_MAG_MIP_POINT or ANISOTROPIC)",
+                        "FX3012",
+                    )
+                    continue
+                out.update(filters)
             elif key.startswith("address"):
                 word = render_value(v).lower()
                 if word not in _ADDRESS:

@@ -76,6 +76,8 @@ class Parser:
         self.file = file
         self.structs: set[str] = set()
         self.typedefs: set[str] = set()
+        # Integer `const` globals seen so far: an array size may name them.
+        self.constants: dict[str, int | float] = {}
 
     # -- helpers ----------------------------------------------------------
     @property
@@ -211,7 +213,7 @@ class Parser:
         while self.at("["):
             self.advance()
             expr = self.expr()
-            value = const_value(expr)
+            value = const_value(expr, self.constants)
             if (
                 not isinstance(value, (int, float))
                 or isinstance(value, bool)
@@ -315,6 +317,10 @@ class Parser:
             break
         for v in out:
             v.span = (start, self.k)
+            if "const" in mods and v.init is not None and not v.array:
+                value = const_value(v.init, self.constants)
+                if isinstance(value, (int, float)) and not isinstance(value, bool):
+                    self.constants[v.name] = value
         return out
 
     # state_block : '{' { NAME [ '[' N ']' ] '=' state_value ';' } '}'
@@ -601,17 +607,23 @@ def _number(t: Token) -> int | float:
     return float(stripped)
 
 
-def const_value(e: ast.Expr) -> float | int | bool | str | list[float] | None:
-    """Fold a constant initialiser to a number or a flat list of floats; None if not constant."""
+def const_value(
+    e: ast.Expr, names: dict[str, int | float] | None = None
+) -> float | int | bool | str | list[float] | None:
+    """Fold a constant initialiser to a number or a flat list of floats; None if not constant.
+
+    ``names`` gives the values of ``const`` globals an expression may use."""
     if isinstance(e, ast.Literal):
         return e.value
+    if isinstance(e, ast.Name):
+        return names.get(e.name) if names else None
     if isinstance(e, ast.Unary):
-        v = const_value(e.operand)
+        v = const_value(e.operand, names)
         if isinstance(v, (int, float)) and not isinstance(v, bool):
             return -v if e.op == "-" else v if e.op == "+" else None
         return None
     if isinstance(e, ast.Binary):
-        a, b = const_value(e.left), const_value(e.right)
+        a, b = const_value(e.left, names), const_value(e.right, names)
         if isinstance(a, (int, float)) and isinstance(b, (int, float)):
             try:
                 return {"+": a + b, "-": a - b, "*": a * b}.get(
@@ -626,7 +638,7 @@ def const_value(e: ast.Expr) -> float | int | bool | str | list[float] | None:
             return None
         flat: list[float] = []
         for item in items:
-            v = const_value(item)
+            v = const_value(item, names)
             if isinstance(v, list):
                 flat.extend(v)
             elif isinstance(v, (int, float)):

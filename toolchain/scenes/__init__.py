@@ -1,0 +1,1 @@
+"""Validation scenes: TOML files under hlsl/scenes/, their geometry, camera and textures."""

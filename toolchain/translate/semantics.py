@@ -79,4 +79,17 @@ def base_type(type_name: str) -> str:
     return m.group(1) if m else type_name
 
 
+_NON_FLOAT = re.compile(
+    r"^(?:bool|int|uint|dword|half|double|min16float|min10float|min16int|min16uint)"
+    r"([1-4](?:x[1-4])?)?$"
+)
+
+
+def storage_type(type_name: str) -> str:
+    """The type a parameter has in the uniform block: every numeric parameter is
+    float-based (``int3`` -> ``float3``), like D3D9's float constant registers."""
+    m = _NON_FLOAT.match(type_name)
+    return f"float{m.group(1) or ''}" if m else type_name
+
+
 SWIZZLE = ["", "x", "xy", "xyz", "xyzw"]

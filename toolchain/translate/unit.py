@@ -9,6 +9,12 @@ What the unit changes relative to the effect, and why:
   both stages share one std140 layout.  Uninitialised ``const`` globals are
   kept there as uniforms: glslang would otherwise make them constant zero,
   while fxc treats them as parameters the application sets.
+* ``int``, ``bool`` (and ``half``, ``double``) parameters are stored as
+  ``float`` of the same shape, as Direct3D 9 keeps them in its float constant
+  registers: the std140 block then has one element type, which the flattened
+  ``vec4`` register array of GLSL 120 / ES 100 requires, and the application
+  writes float32 for every parameter.  The code reads them with HLSL's
+  implicit conversions.
 * Every sampler gets an explicit register and Vulkan binding (1 + register;
   binding 0 is the uniform block).
 * The original code is re-emitted from the preprocessed tokens under
@@ -30,6 +36,7 @@ from toolchain.frontend import ast
 from toolchain.frontend.effect import Effect, PassModel, TechniqueModel
 from toolchain.frontend.lexer import Token
 from toolchain.translate import wrapper as wrap
+from toolchain.translate.semantics import storage_type
 
 
 @dataclass
@@ -115,7 +122,7 @@ def _uniform_decl(effect: Effect, v: ast.Variable) -> dict[str, object]:
     return {
         "line": v.coord.line,
         "file": _unit_name(effect, v.coord.file),
-        "decl": " ".join([*mods, v.type.name, v.name]) + dims,
+        "decl": " ".join([*mods, storage_type(v.type.name), v.name]) + dims,
     }
 
 

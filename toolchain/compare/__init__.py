@@ -1,0 +1,1 @@
+"""Judging a backend's pixels against the float64 reference (and each other)."""

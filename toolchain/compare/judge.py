@@ -1,0 +1,181 @@
+"""Verdicts: PASS / WARN / FAIL for one backend's frame against the reference.
+
+All checking lives here; engines only draw (see ``toolchain.engines.base``).
+Metrics reported per case: max and mean absolute error (LSB, all pixels and
+outside the edge band), RMSE, PSNR, FLIP mean (NVIDIA's ꟻLIP through
+``flip-evaluator``), the number of pixels over T, coverage IoU and centroid
+shift, and whether two renders were bit-identical.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+import numpy.typing as npt
+
+from toolchain.compare.tolerance import Tolerance
+
+F64 = npt.NDArray[np.float64]
+
+
+@dataclass
+class Judgement:
+    status: str  # "pass" | "warn" | "fail"
+    reasons: list[str]
+    metrics: dict[str, Any]
+    diff: F64  # (H, W) max abs error per pixel, LSB
+    over: npt.NDArray[np.bool_]  # pixels over T (outside band) or inadmissible in band
+    band: npt.NDArray[np.bool_]
+    tolerance: F64 = field(repr=False, default_factory=lambda: np.zeros((0, 0)))
+
+
+def _neighbourhood(a: npt.NDArray[Any], reduce: str) -> npt.NDArray[Any]:
+    """3×3 max or min with edge replication, per channel if 3-D."""
+    pad = [(1, 1), (1, 1)] + [(0, 0)] * (a.ndim - 2)
+    p = np.pad(a, pad, mode="edge")
+    h, w = a.shape[:2]
+    stack = [p[dy : dy + h, dx : dx + w] for dy in range(3) for dx in range(3)]
+    return np.max(stack, axis=0) if reduce == "max" else np.min(stack, axis=0)
+
+
+def reference_u8_float(ref: F64) -> F64:
+    return np.clip(ref, 0.0, 1.0) * 255.0
+
+
+def edge_band(primitive: npt.NDArray[Any]) -> npt.NDArray[np.bool_]:
+    hi = _neighbourhood(primitive, "max")
+    lo = _neighbourhood(primitive, "min")
+    return np.asarray(hi != lo)
+
+
+def tolerance_map(ref8: F64, tol: Tolerance, sub_texel_bits: int | None = None) -> F64:
+    bits = sub_texel_bits if sub_texel_bits is not None else tol.sub_texel_bits
+    contrast = _neighbourhood(ref8, "max") - _neighbourhood(ref8, "min")
+    return np.asarray(
+        np.minimum(tol.cap_lsb, tol.base_lsb + contrast * (2.0**-bits) * tol.texel_gain)
+    )
+
+
+def coverage_of(frame: npt.NDArray[np.uint8], clear: tuple[float, ...]) -> npt.NDArray[np.bool_]:
+    clear8 = np.round(np.clip(np.asarray(clear), 0, 1) * 255.0)
+    return np.asarray(np.any(np.abs(frame.astype(np.float64) - clear8) > 0.5, axis=-1))
+
+
+def registration(a: npt.NDArray[np.bool_], b: npt.NDArray[np.bool_]) -> tuple[float, float]:
+    """Coverage IoU and centroid distance (pixels) between two masks."""
+    union = np.logical_or(a, b).sum()
+    iou = float(np.logical_and(a, b).sum() / union) if union else 1.0
+    if not a.any() or not b.any():
+        return iou, 0.0 if a.any() == b.any() else math.inf
+    ya, xa = np.nonzero(a)
+    yb, xb = np.nonzero(b)
+    return iou, float(math.hypot(ya.mean() - yb.mean(), xa.mean() - xb.mean()))
+
+
+def flip_mean(ref8: F64, out: npt.NDArray[np.uint8]) -> float | None:
+    try:
+        import flip_evaluator
+    except ImportError:
+        return None
+    r = np.ascontiguousarray(ref8[..., :3] / 255.0, dtype=np.float32)
+    t = np.ascontiguousarray(out[..., :3].astype(np.float32) / 255.0)
+    _, mean, _ = flip_evaluator.evaluate(r, t, "LDR", applyMagma=False)
+    return float(mean)
+
+
+def judge(
+    ref: F64,
+    primitive: npt.NDArray[Any],
+    clear: tuple[float, ...],
+    out: npt.NDArray[np.uint8],
+    again: npt.NDArray[np.uint8] | None,
+    tol: Tolerance = Tolerance(),
+    sub_texel_bits: int | None = None,
+) -> Judgement:
+    ref8 = reference_u8_float(ref)
+    o = out.astype(np.float64)
+    err = np.abs(o - ref8)
+    t_map = tolerance_map(ref8, tol, sub_texel_bits)
+    band = edge_band(primitive)
+    interior = ~band
+    over_interior = np.any(err > t_map, axis=-1) & interior
+    # In the band: admissible if within T of any reference value around it.
+    lo = _neighbourhood(ref8, "min") - _neighbourhood(t_map, "max")
+    hi = _neighbourhood(ref8, "max") + _neighbourhood(t_map, "max")
+    clear8 = np.clip(np.asarray(clear), 0, 1) * 255.0
+    inside = np.all((o >= lo) & (o <= hi), axis=-1)
+    is_clear = np.all(np.abs(o - clear8) <= t_map, axis=-1)
+    bad_band = band & ~(inside | is_clear)
+    diff = err.max(axis=-1)
+    covered = primitive >= 0
+    n_cov = int(covered.sum())
+    iou, shift = registration(covered, coverage_of(out, clear))
+    mse = float((err**2).mean())
+    n_over = int(over_interior.sum())
+    n_band_bad = int(bad_band.sum())
+    metrics: dict[str, Any] = {
+        "max_abs_error": round(float(err.max()), 3),
+        "max_abs_error_interior": round(float(err[interior].max()) if interior.any() else 0.0, 3),
+        "mean_abs_error": round(float(err.mean()), 4),
+        "rmse": round(math.sqrt(mse), 4),
+        "psnr": round(10 * math.log10(255.0**2 / mse), 2) if mse > 0 else None,
+        "flip_mean": None,
+        "pixels_over_tolerance": n_over,
+        "band_pixels_inadmissible": n_band_bad,
+        "edge_band_pixels": int(band.sum()),
+        "covered_pixels": n_cov,
+        "coverage_iou": round(iou, 5),
+        "centroid_shift_px": round(shift, 4) if math.isfinite(shift) else None,
+        "tolerance_lsb": [round(float(t_map.min()), 3), round(float(t_map.max()), 3)],
+        "deterministic": None if again is None else bool(np.array_equal(out, again)),
+    }
+    flip = flip_mean(ref8, out)
+    metrics["flip_mean"] = round(flip, 5) if flip is not None else None
+    reasons: list[str] = []
+    fail = False
+    allowance = int(tol.warn_fraction * max(n_cov, 1))
+    gross = float(err[interior].max()) if interior.any() else 0.0
+    if n_over > allowance or gross > tol.gross_lsb:
+        fail = True
+        reasons.append(f"{n_over} pixel(s) outside the edge band exceed the tolerance (max {gross:.1f} LSB; "
+                       f"allowed {allowance} pixel(s) and nothing over {tol.gross_lsb:g} LSB)")  # fmt: skip
+    elif n_over:
+        reasons.append(
+            f"{n_over} pixel(s) outside the edge band exceed the tolerance (max {gross:.1f} LSB)"
+        )
+    if n_band_bad > allowance:
+        fail = True
+        reasons.append(f"{n_band_bad} edge-band pixel(s) match no neighbouring reference value")
+    elif n_band_bad:
+        reasons.append(f"{n_band_bad} edge-band pixel(s) match no neighbouring reference value")
+    if iou < tol.min_iou or not math.isfinite(shift) or shift > tol.max_centroid_shift:
+        fail = True
+        reasons.append(f"coverage does not register: IoU {iou:.4f} (min {tol.min_iou}), centroid shift "
+                       f"{shift:.3f} px (max {tol.max_centroid_shift})")  # fmt: skip
+    if again is not None and not metrics["deterministic"]:
+        fail = True
+        reasons.append("two renders of the same draw differ")
+    status = "fail" if fail else "warn" if reasons else "pass"
+    return Judgement(status, reasons, metrics, diff, over_interior | bad_band, band, t_map)
+
+
+def cross(
+    a: npt.NDArray[np.uint8],
+    b: npt.NDArray[np.uint8],
+    band: npt.NDArray[np.bool_],
+    tol: Tolerance = Tolerance(),
+) -> dict[str, Any]:  # noqa: E501
+    """Backend against backend: how many pixels are bit-identical, and the largest difference."""
+    d = np.abs(a.astype(np.int16) - b.astype(np.int16)).max(axis=-1)
+    interior = ~band
+    limit = 2 * tol.base_lsb
+    worst = int(d[interior].max()) if interior.any() else 0
+    return {
+        "bit_identical_fraction": round(float((d == 0).mean()), 6),
+        "max_abs_difference": int(d.max()),
+        "max_abs_difference_interior": worst,
+        "status": "pass" if worst <= limit else "warn",
+    }

@@ -1,0 +1,49 @@
+"""The tolerance model: how far a conformant GPU may be from the reference.
+
+Per pixel and channel, a backend value ``u8`` passes when::
+
+    |u8 - 255 * clamp(ref, 0, 1)| <= T
+    T = min(cap, base + 255-scaled local contrast * 2**-subTexelPrecisionBits * k)
+
+where the terms come from the specs:
+
+* ``base`` (2 LSB): the UNORM8 conversion may round either way (±0.5 LSB by
+  the Vulkan/GL rules for float → UNORM), plus float32 evaluation of the
+  shader and of interpolated varyings against the float64 reference
+  (observed ≤ 1.4 LSB on llvmpipe and lavapipe for the lamp suite).
+* the texture term: bilinear weights are quantised to
+  ``subTexelPrecisionBits`` (Vulkan's limit, ≥ 4; 8 on llvmpipe), so a
+  filtered value can move by ``2**-bits`` of the contrast between the
+  texels it blends.  The local contrast is measured on the reference image
+  (max − min over the 3×3 neighbourhood) and ``k`` = 2 covers the shader's
+  gain on the texel value.
+* ``cap`` (4 LSB) bounds T, so high-contrast areas cannot hide a real error.
+
+Edges are judged differently: a pixel whose 3×3 neighbourhood in the
+reference holds more than one primitive (or background) lies in the edge
+band, where coverage depends on sub-pixel snapping.  There either
+neighbouring reference value is admissible (within T of any reference value
+in the neighbourhood, background included).  So that a half-pixel shift or a
+flip cannot hide in that band, the coverage masks must also register:
+intersection over union ≥ ``min_iou`` and centroid shift ≤
+``max_centroid_shift`` pixels.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+
+@dataclass(frozen=True)
+class Tolerance:
+    base_lsb: float = 2.0
+    texel_gain: float = 2.0
+    sub_texel_bits: int = 8
+    cap_lsb: float = 4.0
+    # Pixels over T outside the edge band that still only WARN (a fraction of
+    # the covered pixels); more FAIL.
+    warn_fraction: float = 0.0002
+    # Any single pixel this far off outside the band fails outright.
+    gross_lsb: float = 16.0
+    min_iou: float = 0.98
+    max_centroid_shift: float = 0.1

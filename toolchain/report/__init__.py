@@ -1,0 +1,1 @@
+"""The validation report: build/report/index.html, report.json, junit.xml."""

@@ -1,0 +1,67 @@
+"""Meshes for scenes: per-semantic float32 vertex streams and a triangle list."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import numpy.typing as npt
+
+
+@dataclass
+class Mesh:
+    streams: dict[str, npt.NDArray[np.float32]]  # semantic -> (n, components)
+    indices: npt.NDArray[np.uint32]  # (triangles, 3)
+
+
+# Each face: normal axis, sign, and the two in-plane axes giving (u, v) so the
+# texture reads upright from outside.
+_FACES = [
+    ((0, 0, 1), (1, 0, 0), (0, -1, 0)),  # +z front
+    ((0, 0, -1), (-1, 0, 0), (0, -1, 0)),  # -z back
+    ((1, 0, 0), (0, 0, -1), (0, -1, 0)),  # +x right
+    ((-1, 0, 0), (0, 0, 1), (0, -1, 0)),  # -x left
+    ((0, 1, 0), (1, 0, 0), (0, 0, 1)),  # +y top
+    ((0, -1, 0), (1, 0, 0), (0, 0, -1)),  # -y bottom
+]
+
+
+def cube(size: float = 1.0, uv_scale: tuple[float, float] = (1.0, 1.0),
+         uv_offset: tuple[float, float] = (0.0, 0.0)) -> Mesh:  # fmt: skip
+    """A cube of edge ``size`` centred on the origin: 24 vertices, 12 triangles,
+    each face mapped to uv [0, 1]² scaled by ``uv_scale`` then shifted by ``uv_offset``."""
+    h = size / 2.0
+    pos, uv, normal, idx = [], [], [], []
+    for n, du, dv in _FACES:
+        nn, uu, vv = (np.asarray(a, dtype=np.float64) for a in (n, du, dv))
+        base = len(pos)
+        for a, b in ((0, 0), (1, 0), (1, 1), (0, 1)):
+            p = nn * h + uu * (a - 0.5) * size + vv * (b - 0.5) * size
+            pos.append(p)
+            uv.append((a * uv_scale[0] + uv_offset[0], b * uv_scale[1] + uv_offset[1]))
+            normal.append(nn)
+        idx += [(base, base + 1, base + 2), (base, base + 2, base + 3)]
+    return Mesh(
+        {
+            "POSITION0": np.asarray(pos, dtype=np.float32),
+            "TEXCOORD0": np.asarray(uv, dtype=np.float32),
+            "NORMAL0": np.asarray(normal, dtype=np.float32),
+        },
+        np.asarray(idx, dtype=np.uint32),
+    )
+
+
+def quad() -> Mesh:
+    """A full-screen quad in clip space (z = 0.5), uv (0,0) top-left, for post-processing."""
+    pos = [(-1, 1, 0.5), (1, 1, 0.5), (1, -1, 0.5), (-1, -1, 0.5)]
+    uv = [(0, 0), (1, 0), (1, 1), (0, 1)]
+    return Mesh(
+        {
+            "POSITION0": np.asarray(pos, dtype=np.float32),
+            "TEXCOORD0": np.asarray(uv, dtype=np.float32),
+        },
+        np.asarray([(0, 1, 2), (0, 2, 3)], dtype=np.uint32),
+    )
+
+
+GEOMETRY = {"cube": cube, "quad": quad}

@@ -1,0 +1,206 @@
+"""``lantern validate``: the executor.
+
+scenes → DrawCalls (``draw``) → gl and vk in child processes, ref here
+(``executor``) → verdicts (``toolchain.compare``) → report
+(``toolchain.report``).  Exit 0 when every case passes (warnings included),
+1 when any fails, 2 when a backend could not start and ``--allow-missing``
+does not name it, or for usage errors.
+"""
+
+from __future__ import annotations
+
+import argparse
+import time
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from toolchain import __version__
+from toolchain.compare.judge import cross, judge
+from toolchain.compare.tolerance import Tolerance
+from toolchain.config import Config
+from toolchain.diagnostics import Diagnostic, EnvironmentProblem, LanternError
+from toolchain.engines.base import DrawCall
+from toolchain.frontend.source import display_path
+from toolchain.report.images import error_mask, heatmap, png_bytes
+from toolchain.report.writer import write_report
+from toolchain.scenes.loader import Scene, load_scenes, scene_files
+from toolchain.validate import executor
+from toolchain.validate.draw import build_draw, load_generated, verify_hashes
+
+FULL_SCALE_LSB = 16.0
+
+
+def select_scenes(args: argparse.Namespace, config: Config) -> list[Scene]:
+    paths = list(scene_files(config)) if not args.scene_file else []
+    paths += [p.resolve() for p in args.scene_file]
+    scenes = load_scenes(paths)
+    if args.scenes:
+        by_name = {s.name: s for s in scenes}
+        missing = [n for n in args.scenes if n not in by_name]
+        if missing:
+            raise EnvironmentProblem(
+                f"unknown scene(s) {', '.join(missing)}; `lantern scenes` lists them", "FX6005"
+            )
+        scenes = [by_name[n] for n in args.scenes]
+    if not scenes:
+        raise EnvironmentProblem(f"no scenes found in {display_path(config.scenes)}", "FX6005")
+    return scenes
+
+
+def run_validate(args: argparse.Namespace, config: Config) -> int:
+    started = time.monotonic()
+    backends = [b.strip() for b in args.backends.split(",") if b.strip()]
+    for b in backends:
+        if b not in executor.CASES:
+            raise EnvironmentProblem(f"--backends: unknown backend {b!r} (gl, vk)", "FX9000")
+    scenes = select_scenes(args, config)
+    folder = (args.generated or config.output).resolve()
+    gen = load_generated(folder)
+    if args.generated:
+        odd = verify_hashes(gen)
+        if odd:
+            executor.progress(f"warning: {len(odd)} file(s) in {display_path(folder)} differ from the manifest "
+                              f"(rendering them as they are): {', '.join(odd[:4])}{' …' if len(odd) > 4 else ''}")  # fmt: skip
+    draws: dict[str, DrawCall] = {}
+    errors: list[Diagnostic] = []
+    for s in scenes:
+        try:
+            draws[s.name], warnings = build_draw(s, gen)
+        except LanternError as exc:
+            errors.extend(exc.diagnostics)
+            continue
+        for w in warnings:
+            executor.progress(f"warning: {s.display}: {w}")
+    if errors:
+        raise LanternError(errors)
+    options = {"gl_context": args.gl_context, "vk_device": getattr(args, "vk_device", None)}
+    children = {}
+    for b in backends:
+        executor.progress(
+            f"starting {b} ({', '.join(c for c, _ in executor.CASES[b])}) on {len(draws)} scene(s)"
+        )
+        children[b] = executor.start(b, options, draws)
+    ref_engine = executor.make_engine("ref", {})
+    ref_info = ref_engine.open()
+    refs = {}
+    for name, draw in draws.items():
+        executor.progress(f"reference {name}")
+        refs[name] = ref_engine.render(draw)
+    runs = {b: executor.collect(b, *children[b]) for b in backends}
+    for b, r in runs.items():
+        if r.unavailable:
+            executor.progress(f"{b} unavailable: {r.unavailable}")
+    tol = Tolerance()
+    cases: list[dict[str, Any]] = []
+    crosses: list[dict[str, Any]] = []
+    images: dict[str, bytes] = {}
+    page_scenes: list[dict[str, Any]] = []
+    for s in scenes:
+        ref = refs[s.name]
+        assert ref.primitive is not None and ref.coverage is not None
+        ref8 = np.round(np.clip(ref.rgba, 0, 1) * 255).astype(np.uint8)
+        images[f"images/{s.name}/reference.png"] = png_bytes(ref8)
+        scene_cases = []
+        outputs: dict[str, Any] = {}
+        band = None
+        for b in backends:
+            r = runs[b]
+            bits = None
+            if r.info is not None:
+                raw_bits = r.info.details.get("subTexelPrecisionBits")
+                bits = int(raw_bits) if raw_bits is not None and str(raw_bits).isdigit() else None
+            for case, _ in executor.CASES[b]:
+                key = (s.name, case)
+                entry: dict[str, Any] = {"scene": s.name, "backend": case, "images": {}}
+                if r.unavailable:
+                    entry.update(status="unavailable", reasons=[r.unavailable], max_abs_error=None,
+                                 mean_abs_error=None, metrics={})  # fmt: skip
+                elif key in r.errors:
+                    entry.update(status="fail", reasons=[f"render failed: {r.errors[key]}"], max_abs_error=None,
+                                 mean_abs_error=None, metrics={})  # fmt: skip
+                else:
+                    first, second = r.frames[key]
+                    j = judge(ref.rgba, ref.primitive, s.clear_color, first, second, tol, bits)
+                    band = j.band
+                    outputs[case] = first
+                    base = f"images/{s.name}/{case}"
+                    images[f"{base}.png"] = png_bytes(first)
+                    images[f"{base}-diff.png"] = png_bytes(heatmap(j.diff, FULL_SCALE_LSB))
+                    images[f"{base}-mask.png"] = png_bytes(error_mask(j.over, j.band, ref.coverage))
+                    entry.update(
+                        status=j.status, reasons=j.reasons, metrics=j.metrics,
+                        max_abs_error=j.metrics["max_abs_error"], mean_abs_error=j.metrics["mean_abs_error"],
+                        images={"frame": f"{base}.png", "diff": f"{base}-diff.png", "mask": f"{base}-mask.png"},
+                    )  # fmt: skip
+                executor.progress(f"{s.name} {case}: {entry['status'].upper()}"
+                                  + (f" ({'; '.join(entry['reasons'])})" if entry["reasons"] else ""))  # fmt: skip
+                scene_cases.append(entry)
+                cases.append(entry)
+        scene_cross = []
+        if "vk" in outputs and band is not None:
+            for a in ("gl330", "gl120"):
+                if a in outputs:
+                    x = {
+                        "scene": s.name,
+                        "a": a,
+                        "b": "vk",
+                        **cross(outputs[a], outputs["vk"], band, tol),
+                    }
+                    scene_cross.append(x)
+                    crosses.append(x)
+        page_scenes.append({
+            "name": s.name, "description": s.description, "effect": s.effect, "technique": s.technique,
+            "reference": s.reference, "size": f"{s.width}×{s.height}", "width": s.width, "height": s.height,
+            "reference_image": f"images/{s.name}/reference.png", "cases": scene_cases, "cross": scene_cross,
+        })  # fmt: skip
+    devices: dict[str, Any] = {}
+    for b, r in runs.items():
+        devices[b] = (
+            {"unavailable": r.unavailable}
+            if r.unavailable or r.info is None
+            else {"renderer": r.info.renderer, "version": r.info.version, "details": r.info.details}
+        )
+    devices["ref"] = {
+        "renderer": ref_info.renderer,
+        "version": ref_info.version,
+        "details": ref_info.details,
+    }
+    summary = {
+        k: sum(c["status"] == k for c in cases) for k in ("pass", "warn", "fail", "unavailable")
+    }
+    doc = {
+        "schema": 1,
+        "lantern": __version__,
+        "generated": display_path(folder),
+        "tolerance": tol.__dict__,
+        "devices": devices,
+        "tools": gen.manifest.get("tools", {}),
+        "summary": summary,
+        "cases": cases,
+        "cross": crosses,
+    }
+    page = {
+        "scenes": page_scenes, "cases": cases, "summary": summary, "devices": devices,
+        "tools": gen.manifest.get("tools", {}), "generated": display_path(folder),
+        "amplify": f"{255 / FULL_SCALE_LSB:.0f}", "full_scale": f"{FULL_SCALE_LSB:g}",
+        "tolerance_text": (
+            f"|u8 − 255·ref| ≤ min({tol.cap_lsb:g}, {tol.base_lsb:g} + local contrast · 2^−subTexelBits · "
+            f"{tol.texel_gain:g}) LSB inside faces; either neighbouring value in the edge band; "
+            f"coverage IoU ≥ {tol.min_iou}, centroid shift ≤ {tol.max_centroid_shift} px; renders bit-identical twice"
+        ),
+    }  # fmt: skip
+    report_dir = (args.report or config.report).resolve()
+    write_report(report_dir, doc, page, images)
+    elapsed = time.monotonic() - started
+    executor.progress(
+        f"{summary['pass']} pass, {summary['warn']} warn, {summary['fail']} fail, "
+        f"{summary['unavailable']} unavailable in {elapsed:.1f} s; report: {display_path(report_dir)}/index.html"
+    )
+    if summary["fail"]:
+        return 1
+    missing = [b for b, r in runs.items() if r.unavailable and b not in args.allow_missing]
+    if missing:
+        return 2
+    return 0
