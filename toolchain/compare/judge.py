@@ -19,6 +19,7 @@ import numpy.typing as npt
 from toolchain.compare.tolerance import Tolerance
 
 F64 = npt.NDArray[np.float64]
+DEFAULT = Tolerance()
 
 
 @dataclass
@@ -38,7 +39,8 @@ def _neighbourhood(a: npt.NDArray[Any], reduce: str) -> npt.NDArray[Any]:
     p = np.pad(a, pad, mode="edge")
     h, w = a.shape[:2]
     stack = [p[dy : dy + h, dx : dx + w] for dy in range(3) for dx in range(3)]
-    return np.max(stack, axis=0) if reduce == "max" else np.min(stack, axis=0)
+    out: npt.NDArray[Any] = np.max(stack, axis=0) if reduce == "max" else np.min(stack, axis=0)
+    return out
 
 
 def reference_u8_float(ref: F64) -> F64:
@@ -92,7 +94,7 @@ def judge(
     clear: tuple[float, ...],
     out: npt.NDArray[np.uint8],
     again: npt.NDArray[np.uint8] | None,
-    tol: Tolerance = Tolerance(),
+    tol: Tolerance = DEFAULT,
     sub_texel_bits: int | None = None,
 ) -> Judgement:
     ref8 = reference_u8_float(ref)
@@ -140,8 +142,10 @@ def judge(
     gross = float(err[interior].max()) if interior.any() else 0.0
     if n_over > allowance or gross > tol.gross_lsb:
         fail = True
-        reasons.append(f"{n_over} pixel(s) outside the edge band exceed the tolerance (max {gross:.1f} LSB; "
-                       f"allowed {allowance} pixel(s) and nothing over {tol.gross_lsb:g} LSB)")  # fmt: skip
+        reasons.append(
+            f"{n_over} pixel(s) outside the edge band exceed the tolerance (max {gross:.1f} LSB; "
+            f"allowed {allowance} pixel(s) and nothing over {tol.gross_lsb:g} LSB)"
+        )
     elif n_over:
         reasons.append(
             f"{n_over} pixel(s) outside the edge band exceed the tolerance (max {gross:.1f} LSB)"
@@ -153,8 +157,10 @@ def judge(
         reasons.append(f"{n_band_bad} edge-band pixel(s) match no neighbouring reference value")
     if iou < tol.min_iou or not math.isfinite(shift) or shift > tol.max_centroid_shift:
         fail = True
-        reasons.append(f"coverage does not register: IoU {iou:.4f} (min {tol.min_iou}), centroid shift "
-                       f"{shift:.3f} px (max {tol.max_centroid_shift})")  # fmt: skip
+        reasons.append(
+            f"coverage does not register: IoU {iou:.4f} (min {tol.min_iou}), centroid shift "
+            f"{shift:.3f} px (max {tol.max_centroid_shift})"
+        )
     if again is not None and not metrics["deterministic"]:
         fail = True
         reasons.append("two renders of the same draw differ")
@@ -166,7 +172,7 @@ def cross(
     a: npt.NDArray[np.uint8],
     b: npt.NDArray[np.uint8],
     band: npt.NDArray[np.bool_],
-    tol: Tolerance = Tolerance(),
+    tol: Tolerance = DEFAULT,
 ) -> dict[str, Any]:  # noqa: E501
     """Backend against backend: how many pixels are bit-identical, and the largest difference."""
     d = np.abs(a.astype(np.int16) - b.astype(np.int16)).max(axis=-1)

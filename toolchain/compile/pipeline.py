@@ -7,10 +7,18 @@ its own version and profile, linking the two stages.  Mesa links GLSL 330
 stages whose varying names differ without a word, so the vertex outputs and
 fragment inputs are also compared by name here.
 
-GLSL ES 100 has no array constructors, so the constant arrays SPIRV-Cross
-writes as ``const T name[N] = T[](...)`` (an HLSL ``static const`` table)
-become plain globals filled element by element at the start of ``main``
-(``es100_array_constants``); glslang re-validates the result like any other.
+Three small edits of SPIRV-Cross's text (``dialect_fixups``), each
+re-validated by glslang like everything else:
+
+* GLSL ES 100 has no array constructors, so the constant arrays SPIRV-Cross
+  writes as ``const T name[N] = T[](...)`` (an HLSL ``static const`` table)
+  become plain globals filled element by element at the start of ``main``.
+* GLSL ES 100 has no ``gl_FragDepth``: a pixel shader writing ``DEPTH`` uses
+  ``gl_FragDepthEXT`` of ``GL_EXT_frag_depth``, as SPIRV-Cross does not.
+* A GLSL 120 vertex shader calling ``texture2DLod`` (``tex2Dlod``) gets
+  ``#extension GL_ARB_shader_texture_lod : enable``: the function is core in
+  1.20 vertex shaders, but glslang accepts it only with the extension, and
+  ``enable`` costs a driver without it nothing but a warning.
 """
 
 from __future__ import annotations
@@ -204,8 +212,26 @@ def _cross(
             f"{message[-1] if message else 'no message'}",
             "FX5001",
         )
-    text = dst.read_text()
-    return es100_array_constants(text) if dialect == "100es" else text
+    return dialect_fixups(dialect, stage, dst.read_text())
+
+
+def dialect_fixups(dialect: str, stage: str, text: str) -> str:
+    """The edits of SPIRV-Cross's output described in the module comment."""
+    if dialect == "100es":
+        text = es100_array_constants(text)
+        if stage == "frag" and re.search(r"\bgl_FragDepth\b", text):
+            text = re.sub(r"\bgl_FragDepth\b", "gl_FragDepthEXT", text)
+            text = _add_extension(text, "GL_EXT_frag_depth", "require")
+    if dialect == "120" and stage == "vert" and re.search(r"\btexture\w*Lod\(", text):
+        text = _add_extension(text, "GL_ARB_shader_texture_lod", "enable")
+    return text
+
+
+def _add_extension(text: str, name: str, behaviour: str) -> str:
+    if f"#extension {name} " in text:
+        return text
+    first, _, rest = text.partition("\n")  # the #version line
+    return f"{first}\n#extension {name} : {behaviour}\n{rest}"
 
 
 _CONST_ARRAY = re.compile(

@@ -26,12 +26,18 @@ _FACES = [
 ]
 
 
-def cube(size: float = 1.0, uv_scale: tuple[float, float] = (1.0, 1.0),
-         uv_offset: tuple[float, float] = (0.0, 0.0)) -> Mesh:  # fmt: skip
+def cube(
+    size: float = 1.0,
+    uv_scale: tuple[float, float] = (1.0, 1.0),
+    uv_offset: tuple[float, float] = (0.0, 0.0),
+) -> Mesh:
     """A cube of edge ``size`` centred on the origin: 24 vertices, 12 triangles,
     each face mapped to uv [0, 1]² scaled by ``uv_scale`` then shifted by ``uv_offset``."""
     h = size / 2.0
-    pos, uv, normal, idx = [], [], [], []
+    pos: list[npt.NDArray[np.float64]] = []
+    normal: list[npt.NDArray[np.float64]] = []
+    uv: list[tuple[float, float]] = []
+    idx: list[tuple[int, int, int]] = []
     for n, du, dv in _FACES:
         nn, uu, vv = (np.asarray(a, dtype=np.float64) for a in (n, du, dv))
         base = len(pos)

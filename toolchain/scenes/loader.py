@@ -54,14 +54,36 @@ from toolchain.diagnostics import Coord, Diagnostic, LanternError
 from toolchain.frontend.source import display_path
 
 MAX_SIZE = 4096
-_TOP_KEYS = {"name", "description", "effect", "technique", "reference", "size", "clear_color",
-             "geometry", "transform", "camera", "uniforms", "textures"}  # fmt: skip
+_TOP_KEYS = {
+    "name",
+    "description",
+    "effect",
+    "technique",
+    "reference",
+    "size",
+    "clear_color",
+    "geometry",
+    "transform",
+    "camera",
+    "uniforms",
+    "textures",
+}
 _SECTIONS: dict[str, dict[str, Any]] = {
     "geometry": {"kind": "cube", "size": 1.0, "uv_scale": [1.0, 1.0], "uv_offset": [0.0, 0.0]},
-    "transform": {"scale": [1.0, 1.0, 1.0], "rotate": [0.0, 0.0, 0.0], "translate": [0.0, 0.0, 0.0]},
-    "camera": {"eye": [0.0, 0.0, 3.0], "target": [0.0, 0.0, 0.0], "up": [0.0, 1.0, 0.0],
-               "fov_y": 45.0, "near": 0.1, "far": 100.0},
-}  # fmt: skip
+    "transform": {
+        "scale": [1.0, 1.0, 1.0],
+        "rotate": [0.0, 0.0, 0.0],
+        "translate": [0.0, 0.0, 0.0],
+    },
+    "camera": {
+        "eye": [0.0, 0.0, 3.0],
+        "target": [0.0, 0.0, 0.0],
+        "up": [0.0, 1.0, 0.0],
+        "fov_y": 45.0,
+        "near": 0.1,
+        "far": 100.0,
+    },
+}
 
 
 @dataclass
@@ -271,13 +293,22 @@ def load_scene(path: Path) -> Scene:
     if r.errors:
         raise LanternError(r.errors)
     return Scene(
-        name=name, path=path.resolve(), display=display,
-        description=str(data.get("description", "")), effect=strings["effect"],
-        technique=strings["technique"], reference=strings["reference"], width=width, height=height,
-        clear_color=(clear[0], clear[1], clear[2], clear[3]), geometry=sections["geometry"],
-        transform=sections["transform"], camera=sections["camera"], uniforms=dict(uniforms),
+        name=name,
+        path=path.resolve(),
+        display=display,
+        description=str(data.get("description", "")),
+        effect=strings["effect"],
+        technique=strings["technique"],
+        reference=strings["reference"],
+        width=width,
+        height=height,
+        clear_color=(clear[0], clear[1], clear[2], clear[3]),
+        geometry=sections["geometry"],
+        transform=sections["transform"],
+        camera=sections["camera"],
+        uniforms=dict(uniforms),
         textures=textures,
-    )  # fmt: skip
+    )
 
 
 def _flatten(values: list[Any]) -> list[Any]:

@@ -6,7 +6,8 @@ What the unit changes relative to the effect, and why:
   ``texture`` objects, parameter semantics and initialisers) is removed:
   glslang's DX9-compatible HLSL front end rejects it.
 * Every parameter goes into one ``cbuffer Globals`` in declaration order, so
-  both stages share one std140 layout.  Uninitialised ``const`` globals are
+  both stages share one std140 layout; each member carries its std140 offset
+  as an explicit ``packoffset`` (see ``std140_shape``).  Uninitialised ``const`` globals are
   kept there as uniforms: glslang would otherwise make them constant zero,
   while fxc treats them as parameters the application sets.
 * ``int``, ``bool`` (and ``half``, ``double``) parameters are stored as
@@ -26,6 +27,7 @@ What the unit changes relative to the effect, and why:
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass
 from functools import cache
 
@@ -87,7 +89,7 @@ def translate_pass(
                 stage_word="vertex" if stage == "vert" else "pixel",
                 profile=st.profile,
                 entry=st.entry.name,
-                uniforms=[_uniform_decl(effect, u.decl) for u in effect.uniforms],
+                uniforms=_uniform_decls(effect),
                 samplers=[
                     {
                         "line": s.coord.line,
@@ -116,14 +118,54 @@ def _unit_name(effect: Effect, display: str) -> str:
 _DROP = {"uniform", "extern", "shared", "const", "static", "volatile"}
 
 
-def _uniform_decl(effect: Effect, v: ast.Variable) -> dict[str, object]:
-    mods = [m for m in v.modifiers if m not in _DROP]
-    dims = "".join(f"[{n}]" for n in v.array)
-    return {
-        "line": v.coord.line,
-        "file": _unit_name(effect, v.coord.file),
-        "decl": " ".join([*mods, storage_type(v.type.name), v.name]) + dims,
-    }
+def _uniform_decls(effect: Effect) -> list[dict[str, object]]:
+    out: list[dict[str, object]] = []
+    offset: int | None = 0
+    for u in effect.uniforms:
+        v = u.decl
+        mods = [m for m in v.modifiers if m not in _DROP]
+        dims = "".join(f"[{n}]" for n in v.array)
+        type_ = storage_type(v.type.name)
+        decl = " ".join([*mods, type_, v.name]) + dims
+        shape = std140_shape(type_, v.array, "row_major" in v.modifiers)
+        if offset is not None and shape is not None:
+            align, size = shape
+            offset = -(-offset // align) * align
+            decl += f" : packoffset(c{offset // 16}.{'xyzw'[offset % 16 // 4]})"
+            offset += size
+        else:
+            offset = None  # a type of unknown size: glslang places the rest
+        out.append({"line": v.coord.line, "file": _unit_name(effect, v.coord.file), "decl": decl})
+    return out
+
+
+def std140_shape(type_name: str, array: list[int], row_major: bool) -> tuple[int, int] | None:
+    """(base alignment, size) in bytes of a parameter under std140; None if unknown.
+
+    glslang packs a cbuffer with HLSL's relaxed vector rule (a ``float3`` may
+    follow a ``float`` at offset 4), which GLSL 330 / ES 300 std140 blocks
+    cannot express, so the unit gives every member its std140 offset as an
+    explicit ``packoffset``.  A matrix is stored as vectors of 16 bytes: the
+    HLSL columns of a ``column_major`` one (the default), the rows of a
+    ``row_major`` one; arrays have a 16-byte stride."""
+    m = _SHAPE.match(type_name)
+    if not m:
+        return None
+    rows, cols = int(m.group(1) or 1), int(m.group(2) or 0)
+    if cols:  # a matrix
+        vectors = rows if row_major else cols
+        align, size = 16, 16 * vectors
+    else:
+        align, size = {1: 4, 2: 8, 3: 16, 4: 16}[rows], 4 * rows
+    if array:
+        count = 1
+        for n in array:
+            count *= n
+        align, size = 16, -(-size // 16) * 16 * count
+    return align, size
+
+
+_SHAPE = re.compile(r"^float([1-4])?(?:x([1-4]))?$")
 
 
 def _kept(effect: Effect, d: ast.Decl) -> bool:

@@ -187,8 +187,12 @@ def build_draw(scene: Scene, gen: Generated) -> tuple[DrawCall, list[str]]:
     by_name = {u["name"]: u for u in entry["uniforms"]}
     for key in scene.uniforms:
         if key not in by_name:
-            errors.extend(fail(f"uniforms.{key}", f"{scene.effect} has no parameter {key} (it has "
-                               f"{', '.join(by_name)})").diagnostics)  # fmt: skip
+            errors.extend(
+                fail(
+                    f"uniforms.{key}",
+                    f"{scene.effect} has no parameter {key} (it has {', '.join(by_name)})",
+                ).diagnostics
+            )
     for u in entry["uniforms"]:
         shape = _shape(u["type"])
         if shape is None:
@@ -216,8 +220,13 @@ def build_draw(scene: Scene, gen: Generated) -> tuple[DrawCall, list[str]]:
             )
             continue
         if raw.size != want:
-            errors.extend(fail(f"uniforms.{u['name']}", f"{u['type']}{''.join(f'[{n}]' for n in u['array'])} "
-                               f"needs {want} number(s), got {raw.size}").diagnostics)  # fmt: skip
+            errors.extend(
+                fail(
+                    f"uniforms.{u['name']}",
+                    f"{u['type']}{''.join(f'[{n}]' for n in u['array'])} "
+                    f"needs {want} number(s), got {raw.size}",
+                ).diagnostics
+            )
             continue
         if u["offset"] is None:
             continue
@@ -239,12 +248,17 @@ def build_draw(scene: Scene, gen: Generated) -> tuple[DrawCall, list[str]]:
         st = s["states"]
         textures.append(
             Texture(
-                sampler=s["name"], binding=s["binding"], rgba=texture_image(src),
-                min_filter=st["min_filter"], mag_filter=st["mag_filter"], mip_filter=st["mip_filter"],
-                address_u=st["address_u"], address_v=st["address_v"],
+                sampler=s["name"],
+                binding=s["binding"],
+                rgba=texture_image(src),
+                min_filter=st["min_filter"],
+                mag_filter=st["mag_filter"],
+                mip_filter=st["mip_filter"],
+                address_u=st["address_u"],
+                address_v=st["address_v"],
                 border_color=tuple(float(x) for x in st["border_color"]),  # type: ignore[arg-type]
             )
-        )  # fmt: skip
+        )
     for key in scene.textures:
         if key not in {s["texture"] for s in entry["samplers"]}:
             errors.extend(
@@ -270,11 +284,19 @@ def build_draw(scene: Scene, gen: Generated) -> tuple[DrawCall, list[str]]:
         for d in ("330", "120")
     }
     draw = DrawCall(
-        width=scene.width, height=scene.height, spirv=spirv, glsl=glsl, attributes=attributes,
-        vertices={a.semantic: mesh.streams[a.semantic] for a in attributes}, indices=mesh.indices,
-        uniform_block=bytes(block), textures=textures, clear_color=scene.clear_color,
-        reference=scene.reference, uniforms=values,
-    )  # fmt: skip
+        width=scene.width,
+        height=scene.height,
+        spirv=spirv,
+        glsl=glsl,
+        attributes=attributes,
+        vertices={a.semantic: mesh.streams[a.semantic] for a in attributes},
+        indices=mesh.indices,
+        uniform_block=bytes(block),
+        textures=textures,
+        clear_color=scene.clear_color,
+        reference=scene.reference,
+        uniforms=values,
+    )
     return draw, warnings
 
 

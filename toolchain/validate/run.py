@@ -11,7 +11,6 @@ from __future__ import annotations
 
 import argparse
 import time
-from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -61,8 +60,10 @@ def run_validate(args: argparse.Namespace, config: Config) -> int:
     if args.generated:
         odd = verify_hashes(gen)
         if odd:
-            executor.progress(f"warning: {len(odd)} file(s) in {display_path(folder)} differ from the manifest "
-                              f"(rendering them as they are): {', '.join(odd[:4])}{' …' if len(odd) > 4 else ''}")  # fmt: skip
+            executor.progress(
+                f"warning: {len(odd)} file(s) in {display_path(folder)} differ from the manifest "
+                f"(rendering them as they are): {', '.join(odd[:4])}{' …' if len(odd) > 4 else ''}"
+            )
     draws: dict[str, DrawCall] = {}
     errors: list[Diagnostic] = []
     for s in scenes:
@@ -115,11 +116,21 @@ def run_validate(args: argparse.Namespace, config: Config) -> int:
                 key = (s.name, case)
                 entry: dict[str, Any] = {"scene": s.name, "backend": case, "images": {}}
                 if r.unavailable:
-                    entry.update(status="unavailable", reasons=[r.unavailable], max_abs_error=None,
-                                 mean_abs_error=None, metrics={})  # fmt: skip
+                    entry.update(
+                        status="unavailable",
+                        reasons=[r.unavailable],
+                        max_abs_error=None,
+                        mean_abs_error=None,
+                        metrics={},
+                    )
                 elif key in r.errors:
-                    entry.update(status="fail", reasons=[f"render failed: {r.errors[key]}"], max_abs_error=None,
-                                 mean_abs_error=None, metrics={})  # fmt: skip
+                    entry.update(
+                        status="fail",
+                        reasons=[f"render failed: {r.errors[key]}"],
+                        max_abs_error=None,
+                        mean_abs_error=None,
+                        metrics={},
+                    )
                 else:
                     first, second = r.frames[key]
                     j = judge(ref.rgba, ref.primitive, s.clear_color, first, second, tol, bits)
@@ -130,12 +141,21 @@ def run_validate(args: argparse.Namespace, config: Config) -> int:
                     images[f"{base}-diff.png"] = png_bytes(heatmap(j.diff, FULL_SCALE_LSB))
                     images[f"{base}-mask.png"] = png_bytes(error_mask(j.over, j.band, ref.coverage))
                     entry.update(
-                        status=j.status, reasons=j.reasons, metrics=j.metrics,
-                        max_abs_error=j.metrics["max_abs_error"], mean_abs_error=j.metrics["mean_abs_error"],
-                        images={"frame": f"{base}.png", "diff": f"{base}-diff.png", "mask": f"{base}-mask.png"},
-                    )  # fmt: skip
-                executor.progress(f"{s.name} {case}: {entry['status'].upper()}"
-                                  + (f" ({'; '.join(entry['reasons'])})" if entry["reasons"] else ""))  # fmt: skip
+                        status=j.status,
+                        reasons=j.reasons,
+                        metrics=j.metrics,
+                        max_abs_error=j.metrics["max_abs_error"],
+                        mean_abs_error=j.metrics["mean_abs_error"],
+                        images={
+                            "frame": f"{base}.png",
+                            "diff": f"{base}-diff.png",
+                            "mask": f"{base}-mask.png",
+                        },
+                    )
+                executor.progress(
+                    f"{s.name} {case}: {entry['status'].upper()}"
+                    + (f" ({'; '.join(entry['reasons'])})" if entry["reasons"] else "")
+                )
                 scene_cases.append(entry)
                 cases.append(entry)
         scene_cross = []
@@ -150,11 +170,21 @@ def run_validate(args: argparse.Namespace, config: Config) -> int:
                     }
                     scene_cross.append(x)
                     crosses.append(x)
-        page_scenes.append({
-            "name": s.name, "description": s.description, "effect": s.effect, "technique": s.technique,
-            "reference": s.reference, "size": f"{s.width}×{s.height}", "width": s.width, "height": s.height,
-            "reference_image": f"images/{s.name}/reference.png", "cases": scene_cases, "cross": scene_cross,
-        })  # fmt: skip
+        page_scenes.append(
+            {
+                "name": s.name,
+                "description": s.description,
+                "effect": s.effect,
+                "technique": s.technique,
+                "reference": s.reference,
+                "size": f"{s.width}×{s.height}",
+                "width": s.width,
+                "height": s.height,
+                "reference_image": f"images/{s.name}/reference.png",
+                "cases": scene_cases,
+                "cross": scene_cross,
+            }
+        )
     devices: dict[str, Any] = {}
     for b, r in runs.items():
         devices[b] = (
@@ -182,15 +212,20 @@ def run_validate(args: argparse.Namespace, config: Config) -> int:
         "cross": crosses,
     }
     page = {
-        "scenes": page_scenes, "cases": cases, "summary": summary, "devices": devices,
-        "tools": gen.manifest.get("tools", {}), "generated": display_path(folder),
-        "amplify": f"{255 / FULL_SCALE_LSB:.0f}", "full_scale": f"{FULL_SCALE_LSB:g}",
+        "scenes": page_scenes,
+        "cases": cases,
+        "summary": summary,
+        "devices": devices,
+        "tools": gen.manifest.get("tools", {}),
+        "generated": display_path(folder),
+        "amplify": f"{255 / FULL_SCALE_LSB:.0f}",
+        "full_scale": f"{FULL_SCALE_LSB:g}",
         "tolerance_text": (
             f"|u8 − 255·ref| ≤ min({tol.cap_lsb:g}, {tol.base_lsb:g} + local contrast · 2^−subTexelBits · "
             f"{tol.texel_gain:g}) LSB inside faces; either neighbouring value in the edge band; "
             f"coverage IoU ≥ {tol.min_iou}, centroid shift ≤ {tol.max_centroid_shift} px; renders bit-identical twice"
         ),
-    }  # fmt: skip
+    }
     report_dir = (args.report or config.report).resolve()
     write_report(report_dir, doc, page, images)
     elapsed = time.monotonic() - started
