@@ -74,6 +74,10 @@ def make_parser() -> argparse.ArgumentParser:
     v.add_argument("--repeat", type=int, default=1, help=argparse.SUPPRESS)
     _common(v)
     sub.add_parser("scenes", help="list the validation scenes, name first")
+    h = sub.add_parser("hook", help="the pre-commit hooks: fx-check FILES..., fx-render FILES...")
+    from toolchain.hooks import add_parsers
+
+    add_parsers(h.add_subparsers(dest="hook", required=True, parser_class=_Parser), _common)
     return parser
 
 
@@ -122,6 +126,10 @@ def _dispatch(args: argparse.Namespace) -> int:
         from toolchain.validate.run import run_validate
 
         return run_validate(args, config)
+    if args.command == "hook":
+        from toolchain import hooks
+
+        return hooks.run(args, config, lambda diags: _emit(diags, args.format, args.sarif))
     raise EnvironmentProblem(f"unknown command {args.command}", "FX9000")
 
 

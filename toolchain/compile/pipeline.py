@@ -105,7 +105,7 @@ def _tool(
         return tools.run(tool, args, cwd=cwd)
     except tools.ToolFailure as exc:
         raise LanternError.at(
-            _stage_coord(p, stage), f"{exc} on {_where(effect, t, p, stage)}", "FX9003"
+            _stage_coord(p, stage), f"{exc} while working on {_where(effect, t, p, stage)}", "FX9003"
         ) from None
 
 
@@ -148,6 +148,7 @@ def _glslang(
 
 def _glslang_diagnostics(effect: Effect, p: PassModel, stage: str, text: str) -> list[Diagnostic]:
     by_name = {f.name: f.display for f in effect.pp.files}
+    texts = {f.name: f.text for f in effect.pp.files}
     cols: dict[tuple[str, int], int] = {}
     for line in text.splitlines():
         m = _GLSLANG_COL.match(line.strip())
@@ -163,7 +164,8 @@ def _glslang_diagnostics(effect: Effect, p: PassModel, stage: str, text: str) ->
             continue
         msg = re.sub(r"\s+", " ", msg)
         if name in by_name:
-            coord = Coord(by_name[name], number, cols.get((name, number), 1))
+            col = _token_column(texts[name], number, msg) or cols.get((name, number), 1)
+            coord = Coord(by_name[name], number, col)
         else:  # inside the generated wrapper: blame the entry point
             fn = p.stages[stage].entry
             coord = fn.coord
@@ -179,6 +181,17 @@ def _glslang_diagnostics(effect: Effect, p: PassModel, stage: str, text: str) ->
     for d in diags:
         unique.setdefault((d.coord.file, d.coord.line), d)
     return list(unique.values())
+
+
+def _token_column(text: str, line: int, message: str) -> int | None:
+    """The column of the token a glslang message quotes first (``'brightness' :
+    unknown variable``) on that line of the source, if it is there."""
+    m = re.match(r"'([A-Za-z_]\w*)'", message)
+    lines = text.splitlines()
+    if not m or not 1 <= line <= len(lines):
+        return None
+    found = re.search(rf"(?<!\w){re.escape(m.group(1))}(?!\w)", lines[line - 1])
+    return found.start() + 1 if found else None
 
 
 def _check_varyings(effect: Effect, t: TechniqueModel, p: PassModel, out: PassOutput) -> None:

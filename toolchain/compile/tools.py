@@ -1,7 +1,10 @@
 """Finding and running the external tools.
 
-Each tool runs with a timeout; a crash (killed by a signal) or a hang is
-reported as such, never as a shader error.  Tool versions go into the
+Each tool runs with a timeout (``LANTERN_TOOL_TIMEOUT`` seconds, default
+60) in a process group of its own; a crash (killed by a signal, or a wrapper
+script exiting 128 + a fatal signal) or a hang is reported as such, never as
+a shader error.  ``LANTERN_GLSLANGVALIDATOR``, ``LANTERN_SPIRV_VAL`` and
+``LANTERN_SPIRV_CROSS`` name a tool's executable instead of ``PATH``.  Tool versions go into the
 manifest and into every effect's cache key; they are cached per binary
 (path, size, mtime) so a no-op ``lantern check`` starts no process at all.
 """
@@ -19,7 +22,23 @@ from pathlib import Path
 
 from toolchain.diagnostics import EnvironmentProblem
 
-TIMEOUT_S = float(os.environ.get("LANTERN_TOOL_TIMEOUT", "60"))
+DEFAULT_TIMEOUT_S = 60.0
+
+
+def timeout_s() -> float:
+    """Seconds a tool may run: ``LANTERN_TOOL_TIMEOUT``, default 60."""
+    text = os.environ.get("LANTERN_TOOL_TIMEOUT", "").strip()
+    if not text:
+        return DEFAULT_TIMEOUT_S
+    try:
+        value = float(text)
+    except ValueError:
+        value = -1.0
+    if not value > 0 or value == float("inf"):
+        raise EnvironmentProblem(
+            f"LANTERN_TOOL_TIMEOUT={text}: expected a positive number of seconds", "FX9000"
+        )
+    return value
 
 # tool -> (Debian package, how to ask its version)
 TOOLS = {
@@ -42,46 +61,86 @@ class ToolFailure(Exception):
 
 @cache
 def find(tool: str) -> str:
-    override = os.environ.get(f"LANTERN_{tool.upper().replace('-', '_')}")
-    path = override or shutil.which(tool)
+    variable = f"LANTERN_{tool.upper().replace('-', '_')}"
+    package = TOOLS[tool][0]
+    override = os.environ.get(variable)
+    if override:
+        if not (os.path.isfile(override) and os.access(override, os.X_OK)):
+            raise EnvironmentProblem(
+                f"{variable}={override}: no such executable; unset it, or install the Debian "
+                f"package {package} (apt-get install {package}) and point it at {tool}",
+                "FX9001",
+            )
+        return os.path.abspath(override)  # tools run in a temporary working directory
+    path = shutil.which(tool)
     if not path:
-        package = TOOLS[tool][0]
         raise EnvironmentProblem(
             f"{tool} not found on PATH; install the Debian package {package} "
             f"(apt-get install {package}) or run the README's set-up command",
             "FX9001",
         )
-    return path
+    return os.path.abspath(path)
+
+
+_FATAL = {
+    int(sig)
+    for sig in (
+        signal.SIGSEGV,
+        signal.SIGABRT,
+        signal.SIGBUS,
+        signal.SIGILL,
+        signal.SIGFPE,
+        signal.SIGKILL,
+    )
+}
+
+
+def _signal_name(number: int) -> str:
+    try:
+        return signal.Signals(number).name
+    except ValueError:
+        return f"signal {number}"
 
 
 def run(
     tool: str, args: list[str], cwd: Path | None = None, stdin: bytes | None = None
 ) -> ToolResult:
     exe = find(tool)
+    limit = timeout_s()
     try:
-        proc = subprocess.run(
+        # A session of its own, so a timeout stops the tool and anything it started.
+        proc = subprocess.Popen(
             [exe, *args],
             cwd=cwd,
-            input=stdin,
-            capture_output=True,
-            timeout=TIMEOUT_S,
-            check=False,
+            stdin=subprocess.PIPE if stdin is not None else subprocess.DEVNULL,
+            stdout=subprocess.PIPE,
+            stderr=subprocess.PIPE,
+            start_new_session=True,
         )
-    except subprocess.TimeoutExpired:
-        raise ToolFailure(f"{tool} did not finish within {TIMEOUT_S:g} s and was stopped") from None
     except OSError as exc:
         raise EnvironmentProblem(f"cannot run {exe}: {exc.strerror}", "FX9002") from None
+    try:
+        out, err = proc.communicate(stdin, timeout=limit)
+    except subprocess.TimeoutExpired:
+        _kill(proc)
+        raise ToolFailure(f"{tool} did not finish within {limit:g} s and was stopped") from None
+    except BaseException:
+        _kill(proc)
+        raise
     if proc.returncode < 0:
-        try:
-            name = signal.Signals(-proc.returncode).name
-        except ValueError:
-            name = f"signal {-proc.returncode}"
-        raise ToolFailure(f"{tool} crashed ({name})")
-    return ToolResult(
-        proc.returncode,
-        proc.stdout.decode("utf-8", "replace"),
-        proc.stderr.decode("utf-8", "replace"),
-    )
+        raise ToolFailure(f"{tool} crashed ({_signal_name(-proc.returncode)})")
+    if proc.returncode - 128 in _FATAL:
+        # A shell wrapper reports its child's fatal signal as 128 + N.
+        raise ToolFailure(f"{tool} crashed ({_signal_name(proc.returncode - 128)})")
+    return ToolResult(proc.returncode, out.decode("utf-8", "replace"), err.decode("utf-8", "replace"))
+
+
+def _kill(proc: subprocess.Popen[bytes]) -> None:
+    try:
+        os.killpg(proc.pid, signal.SIGKILL)
+    except OSError:
+        proc.kill()
+    proc.communicate()
 
 
 def _cache_file() -> Path:
@@ -128,7 +187,13 @@ def versions() -> dict[str, str]:
         ):
             out[tool] = entry["version"]
             continue
-        out[tool] = _ask_version(tool)
+        try:
+            out[tool] = _ask_version(tool)
+        except ToolFailure as exc:
+            # Not fatal here: the compile that needs the tool reports the
+            # failure against the pass it was compiling.  Never cached.
+            out[tool] = f"unknown ({exc})"
+            continue
         stored[tool] = {"key": key, "version": out[tool]}
         changed = True
     if changed:

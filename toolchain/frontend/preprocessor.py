@@ -10,7 +10,8 @@ function-like ``#define`` with ``#`` and ``##``; ``#undef``; ``#if``,
 Predefined macros (documented in the README):
   ``__LANTERN__``          1
   ``__LANTERN_VERSION__``  major*10000 + minor*100 + patch
-  ``__FILE__``, ``__LINE__`` the current position (a string and a number)
+  ``__FILE__``, ``__LINE__`` the current position (a string: the file's path
+                           under the source root; and a number)
 
 Expanded tokens keep the coordinate of the macro invocation, so a diagnostic
 inside an expansion points at the line the user wrote.
@@ -285,7 +286,12 @@ class Preprocessor:
                 out.append(Token(NUMBER, str(tok.coord.line), tok.coord, tok.bol))
                 continue
             if tok.text == "__FILE__":
-                out.append(Token(STRING, f'"{tok.coord.file}"', tok.coord, tok.bol))
+                # The name under the source root, as in #line markers: the
+                # outputs must not depend on the directory lantern runs in.
+                name = next(
+                    (f.name for f in self.files if f.display == tok.coord.file), tok.coord.file
+                )
+                out.append(Token(STRING, f'"{name}"', tok.coord, tok.bol))
                 continue
             macro = self.macros.get(tok.text)
             if macro is None:

@@ -13,6 +13,7 @@ The uniform block, SPIR-V and GLSL of the DrawCall are ignored.
 from __future__ import annotations
 
 from collections.abc import Mapping
+from dataclasses import replace
 from typing import Any
 
 import numpy as np
@@ -77,7 +78,12 @@ class RefEngine:
         rgba = np.empty((draw.height, draw.width, 4), dtype=np.float64)
         rgba[:] = np.asarray(draw.clear_color, dtype=np.float64)
         if result.rows.size:
-            sampler = _Samplers(draw.textures)
+            # The model's own sampler states (its port of the effect's
+            # sampler_state) win over the draw's, which come from the manifest:
+            # a mistranslated filter or address mode must not reach the reference.
+            own: Mapping[str, Mapping[str, str]] = getattr(model, "samplers", {})
+            textures = [replace(t, **own[t.sampler]) if t.sampler in own else t for t in draw.textures]
+            sampler = _Samplers(textures)
             color = np.asarray(model.pixel(result.varyings, uniforms, sampler), dtype=np.float64)
             if color.shape != (result.rows.size, 4):
                 raise ValueError(

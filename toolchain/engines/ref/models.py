@@ -164,6 +164,18 @@ class FixtureTint:
 class Lamp:
     """The canonical paper lantern (SM2.0 effect), ported term by term."""
 
+    # sampler smp0 = sampler_state { MinFilter = Linear; MagFilter = Linear;
+    #                                MipFilter = None; AddressU = Wrap; AddressV = Wrap; };
+    samplers = {
+        "smp0": {
+            "min_filter": "linear",
+            "mag_filter": "linear",
+            "mip_filter": "none",
+            "address_u": "wrap",
+            "address_v": "wrap",
+        }
+    }
+
     def vertex(
         self, inputs: Mapping[str, FloatArray], u: Mapping[str, Any]
     ) -> tuple[FloatArray, dict[str, FloatArray]]:
