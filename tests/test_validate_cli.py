@@ -1,0 +1,220 @@
+"""`lantern validate` and `lantern scenes` as a user runs them: scene errors,
+backends that cannot start or crash, the report in a real browser."""
+
+from __future__ import annotations
+
+import json
+import re
+import shutil
+import subprocess
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+import pytest
+
+from tests.validate_helpers import ROOT, run_lantern, statuses, validate
+
+GOOD = (ROOT / "hlsl" / "scenes" / "lamp_face.toml").read_text()
+
+
+def test_scenes_lists_the_default_suite_name_first() -> None:
+    proc = run_lantern("scenes")
+    assert proc.returncode == 0, proc.stderr
+    names = [line.split("\t")[0] for line in proc.stdout.splitlines()]
+    assert len(names) >= 5
+    assert {"lamp-face", "lamp-corner", "lamp-grazing", "lamp-saturate", "lamp-wrap"} <= set(names)
+
+
+def _scene(tmp_path: Path, text: str) -> Path:
+    path = tmp_path / "bad.toml"
+    path.write_text(text)
+    return path
+
+
+BAD_SCENES = [
+    ("unknown effect", GOOD.replace('effect = "lamp.fx"', 'effect = "nope.fx"'),
+     r"bad\.toml:\d+:1: error: effect: unknown effect 'nope\.fx' \(built effects: lamp\.fx"),
+    ("unknown technique", GOOD.replace('technique = "Lamp"', 'technique = "Bloom"'),
+     r"bad\.toml:\d+:1: error: technique: lamp\.fx has no technique 'Bloom' \(it has Lamp\)"),
+    ("unknown uniform", GOOD.replace("lightPower = 2.0", "lightPowr = 2.0"),
+     r"error: uniforms\.lightPowr: lamp\.fx has no parameter lightPowr"),
+    ("wrong type", GOOD.replace("lightPower = 2.0", 'lightPower = "strong"'),
+     r"error: uniforms\.lightPower: must be a number or a list of numbers, not a string"),
+    ("wrong arity", GOOD.replace("worldLightPos = [0.13, -0.07, 0.0]", "worldLightPos = [0.13, -0.07]"),
+     r"error: uniforms\.worldLightPos: float3 needs 3 number\(s\), got 2"),
+    ("size zero", GOOD.replace("size = [320, 240]", "size = [0, 240]"),
+     r"error: size: each side must be 1\.\.4096 pixels, not 0x240"),
+    ("size huge", GOOD.replace("size = [320, 240]", "size = [100000, 240]"),
+     r"error: size: each side must be 1\.\.4096 pixels, not 100000x240"),
+    ("not toml", GOOD + "\n[broken\n", r"bad\.toml:\d+:\d+: error: not valid TOML"),
+    ("unknown key", GOOD.replace("[camera]", "[camera]\nzoom = 2.0"),
+     r"error: camera\.zoom: unknown key"),
+    ("missing uniform value", GOOD.replace("lightBrightness = 1.1\n", ""),
+     r"error: uniforms\.lightBrightness: has no value: set it in \[uniforms\]"),
+]  # fmt: skip
+
+
+@pytest.mark.parametrize(("what", "text", "pattern"), BAD_SCENES, ids=[b[0] for b in BAD_SCENES])
+def test_bad_scene_file_is_a_clear_error(
+    tmp_path: Path, what: str, text: str, pattern: str
+) -> None:
+    path = _scene(tmp_path, text)
+    proc = run_lantern("validate", "--scene-file", str(path), "--report", str(tmp_path / "r"))
+    assert proc.returncode == 1, proc.stderr
+    assert "Traceback" not in proc.stderr
+    assert re.search(pattern, proc.stderr), proc.stderr
+    assert not (tmp_path / "r").exists()  # nothing half-written
+
+
+def test_bad_scene_error_names_the_line(tmp_path: Path) -> None:
+    path = _scene(tmp_path, GOOD.replace("lightPower = 2.0", 'lightPower = "strong"'))
+    line = next(
+        i for i, t in enumerate(path.read_text().splitlines(), 1) if t.startswith("lightPower")
+    )
+    proc = run_lantern("validate", "--scene-file", str(path), "--report", str(tmp_path / "r"))
+    assert f"bad.toml:{line}:1: error: uniforms.lightPower" in proc.stderr
+
+
+def test_unknown_scene_name_is_a_usage_error(tmp_path: Path) -> None:
+    proc = run_lantern("validate", "no-such-scene", "--report", str(tmp_path / "r"))
+    assert proc.returncode == 2
+    assert "unknown scene(s) no-such-scene" in proc.stderr
+
+
+def test_unknown_backend_is_a_usage_error(tmp_path: Path) -> None:
+    proc = run_lantern("validate", "--backends", "gl,dx9", "--report", str(tmp_path / "r"))
+    assert proc.returncode == 2
+    assert "unknown backend 'dx9'" in proc.stderr
+
+
+def test_missing_osmesa_is_unavailable_never_a_pass(tmp_path: Path) -> None:
+    env = {"LANTERN_OSMESA_LIBRARY": str(tmp_path / "libOSMesa-missing.so")}
+    proc, doc = validate(tmp_path / "r", "lamp-face", "--gl-context", "osmesa", env=env)
+    assert proc.returncode == 2, proc.stderr
+    got = statuses(doc)
+    assert got[("lamp-face", "gl330")] == got[("lamp-face", "gl120")] == "unavailable"
+    assert got[("lamp-face", "vk")] == "pass"  # the other backend still ran
+    case = next(c for c in doc["cases"] if c["backend"] == "gl330")
+    assert "OSMesa" in case["reasons"][0]
+    proc, doc = validate(
+        tmp_path / "r2", "lamp-face", "--gl-context", "osmesa", "--allow-missing", "gl", env=env
+    )
+    assert proc.returncode == 0, proc.stderr
+    suite = ET.parse(tmp_path / "r2" / "junit.xml").getroot().find("testsuite")
+    assert suite is not None and suite.get("errors") == "2"
+
+
+CRASHING_ICD = """
+#include <signal.h>
+/* A Vulkan driver that crashes the process as soon as the loader talks to it. */
+int vk_icdNegotiateLoaderICDInterfaceVersion(unsigned *version) { raise(SIGSEGV); return 0; }
+void *vk_icdGetInstanceProcAddr(void *instance, const char *name) { raise(SIGSEGV); return 0; }
+"""
+
+
+@pytest.mark.skipif(
+    shutil.which("cc") is None, reason="needs a C compiler to build the crashing driver"
+)
+def test_crashing_vulkan_driver_is_isolated(tmp_path: Path) -> None:
+    src = tmp_path / "crash.c"
+    src.write_text(CRASHING_ICD)
+    lib = tmp_path / "libcrash_icd.so"
+    subprocess.run(["cc", "-shared", "-fPIC", "-o", str(lib), str(src)], check=True)
+    icd = tmp_path / "crash_icd.json"
+    icd.write_text(
+        json.dumps(
+            {
+                "file_format_version": "1.0.0",
+                "ICD": {"library_path": str(lib), "api_version": "1.3.0"},
+            }
+        )
+    )  # noqa: E501
+    env = {"VK_DRIVER_FILES": str(icd), "VK_ICD_FILENAMES": str(icd)}
+    proc, doc = validate(tmp_path / "r", "lamp-face", env=env)
+    got = statuses(doc)
+    assert got[("lamp-face", "vk")] == "unavailable", proc.stderr
+    assert got[("lamp-face", "gl330")] == got[("lamp-face", "gl120")] == "pass"
+    reason = next(c for c in doc["cases"] if c["backend"] == "vk")["reasons"][0]
+    assert "crashed (SIGSEGV)" in reason
+    assert proc.returncode == 2
+
+
+def test_report_files_and_schema(tmp_path: Path) -> None:
+    proc, doc = validate(tmp_path / "r", "lamp-face", "lamp-wrap")
+    assert proc.returncode == 0, proc.stderr
+    assert doc["schema"] == 1
+    for c in doc["cases"]:
+        assert {"scene", "backend", "status", "max_abs_error"} <= set(c)
+        assert c["status"] in ("pass", "warn", "fail", "unavailable")
+        for rel in c["images"].values():
+            assert (tmp_path / "r" / rel).is_file()
+    assert {d for d in doc["devices"]} == {"gl", "vk", "ref"}
+    for b in ("gl", "vk"):
+        details = doc["devices"][b]["details"]
+        assert details.get("mesa") or "Mesa" in details.get("driver", "")
+    suite = ET.parse(tmp_path / "r" / "junit.xml").getroot().find("testsuite")
+    assert suite is not None
+    assert len(suite.findall("testcase")) == 2 * 3
+    html = (tmp_path / "r" / "index.html").read_text()
+    assert "lamp-wrap" in html and "<script>" in html
+    assert "&lt;" not in doc["generated"]
+
+
+def test_report_is_autoescaped(tmp_path: Path) -> None:
+    scene = GOOD.replace('description = "', 'description = "<b>bold</b> & ')
+    path = tmp_path / "esc.toml"
+    path.write_text(scene)
+    proc, _ = validate(tmp_path / "r", "--scene-file", str(path))
+    assert proc.returncode == 0, proc.stderr
+    html = (tmp_path / "r" / "index.html").read_text()
+    assert "&lt;b&gt;bold&lt;/b&gt; &amp;" in html and "<b>bold</b>" not in html
+
+
+CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
+
+
+@pytest.mark.skipif(CHROMIUM is None, reason="Debian package chromium is not installed")
+def test_report_renders_in_headless_chromium(tmp_path: Path) -> None:
+    report = tmp_path / "r"
+    proc, doc = validate(report)
+    assert proc.returncode == 0, proc.stderr
+    flags = [
+        "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
+        "--disable-background-networking", "--disable-component-update", "--disable-sync",
+    ]  # fmt: skip
+    url = (report / "index.html").as_uri()
+    assert CHROMIUM is not None
+    dom = subprocess.run(
+        [CHROMIUM, *flags, f"--user-data-dir={tmp_path / 'profile1'}", "--dump-dom", url],
+        capture_output=True, text=True, timeout=120, check=True,
+    ).stdout  # fmt: skip
+    body = re.search(r"<body([^>]*)>", dom)
+    assert body, dom[:500]
+    images = int(re.search(r'data-images="(\d+)"', body.group(1)).group(1))  # type: ignore[union-attr]
+    broken = int(re.search(r'data-images-broken="(\d+)"', body.group(1)).group(1))  # type: ignore[union-attr]
+    expected = sum(
+        1 + 3 * len([c for c in doc["cases"] if c["scene"] == s])
+        for s in {c["scene"] for c in doc["cases"]}
+    )  # noqa: E501
+    assert images == expected and broken == 0
+    shot = ROOT / "build" / "report-screenshot.png"
+    shot.parent.mkdir(exist_ok=True)
+    subprocess.run(
+        [CHROMIUM, *flags, f"--user-data-dir={tmp_path / 'profile2'}", "--window-size=1400,2400",
+         f"--screenshot={shot}", url],
+        capture_output=True, timeout=120, check=True,
+    )  # fmt: skip
+    assert shot.stat().st_size > 50_000
+
+
+def test_validate_help_lists_options() -> None:
+    proc = run_lantern("validate", "--help")
+    for opt in (
+        "--scene-file",
+        "--generated",
+        "--backends",
+        "--gl-context",
+        "--report",
+        "--allow-missing",
+    ):
+        assert opt in proc.stdout
