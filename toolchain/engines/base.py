@@ -9,6 +9,7 @@ Lifecycle of an engine object::
     info = engine.open()            # creates the context/device; raises
                                     # EngineUnavailable when it cannot
     frame = engine.render(draw)     # any number of times, any DrawCall
+    frame = engine.render_passes(passes)  # a multi-pass job (render to texture)
     engine.close()                  # releases everything; idempotent
 
 Conventions every engine honours (the CPU contract is XNA's):
@@ -25,6 +26,21 @@ Conventions every engine honours (the CPU contract is XNA's):
   viewport height and needs no flip; the reference rasterises top-down.
 * Depth test LESS against a depth buffer cleared to 1.0, no culling, no
   blending, the clear colour from the DrawCall.
+
+Multi-pass jobs (``render_passes``): each ``RenderPass`` clears its target
+(colour and a depth buffer of its own) and draws its DrawCalls in order into
+it, sharing that depth buffer; ``DrawCall.width/height/clear_color`` are
+ignored inside a pass (the pass's own apply).  A target other than
+``"frame"`` is a render texture: RGBA8 UNORM, no mipmaps, created at the
+pass's size; a later pass samples it through a ``Texture`` whose
+``render_target`` names it (that Texture's ``rgba`` is ignored; its filter
+and address modes apply).  Orientation is D3D's for render textures too:
+row 0 of a render texture is the top of the picture drawn into it
+(clip-space y = +1) and is sampled at v = 0.  Vulkan's negative viewport
+gives that directly; GL draws into render textures with
+``glClipControl(GL_UPPER_LEFT, GL_NEGATIVE_ONE_TO_ONE)`` (GL 4.5 /
+ARB_clip_control) so no shader changes and no copies are needed.  The last
+pass must target ``"frame"``; ``render(draw)`` is the one-pass job.
 """
 
 from __future__ import annotations
@@ -60,6 +76,8 @@ class Texture:
     address_u: str = "wrap"  # "wrap" | "clamp" | "mirror" | "border"
     address_v: str = "wrap"
     border_color: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 0.0)
+    # When set, sample the render texture of this name made by an earlier pass.
+    render_target: str | None = None
 
 
 @dataclass
@@ -86,6 +104,20 @@ class DrawCall:
 
 
 @dataclass
+class RenderPass:
+    target: str  # "frame" (the returned image) or a render-texture name
+    width: int
+    height: int
+    clear_color: tuple[float, float, float, float]
+    draws: list[DrawCall]
+
+
+def single_pass(draw: DrawCall) -> list[RenderPass]:
+    """The job ``render(draw)`` stands for."""
+    return [RenderPass("frame", draw.width, draw.height, draw.clear_color, [draw])]
+
+
+@dataclass
 class EngineInfo:
     engine: str  # "gl", "vk", "ref"
     renderer: str  # GL_RENDERER / VkPhysicalDeviceProperties.deviceName / "numpy"
@@ -108,5 +140,7 @@ class Engine(Protocol):
     def open(self) -> EngineInfo: ...
 
     def render(self, draw: DrawCall) -> Frame: ...
+
+    def render_passes(self, passes: list[RenderPass]) -> Frame: ...
 
     def close(self) -> None: ...
