@@ -71,3 +71,28 @@ technique Lamp
         PixelShader = compile ps_2_0 LampPS();
     }
 }
+
+// Light picked up from the scene: the paper also glows, subtly, with the
+// colour of one other light (moonlight, say).  Off by default, and only the
+// LampSceneLight technique adds it: technique Lamp above stays exactly the
+// seed's equation.
+float4 sceneLightColor = float4(0, 0, 0, 0);
+float3 sceneLightDir = float3(0, -1, 0);    // the direction the scene light travels, world space
+
+float4 LampSceneLightPS(VertexShaderOutput input) : COLOR0
+{
+    float4 paper = tex2D(smp0, input.TexCoord);
+    // Translucent paper is lit from any side, most where the light passes
+    // through it towards the eye.
+    float through = 0.5 + 0.5 * dot(normalize(input.ViewDir), normalize(sceneLightDir));
+    return LampPS(input) + float4(sceneLightColor.rgb * paper.rgb * through, 0);
+}
+
+technique LampSceneLight
+{
+    pass P0
+    {
+        VertexShader = compile vs_2_0 LampVS();
+        PixelShader = compile ps_2_0 LampSceneLightPS();
+    }
+}
