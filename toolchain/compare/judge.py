@@ -53,12 +53,14 @@ def edge_band(primitive: npt.NDArray[Any]) -> npt.NDArray[np.bool_]:
     return np.asarray(hi != lo)
 
 
-def tolerance_map(ref8: F64, tol: Tolerance, sub_texel_bits: int | None = None) -> F64:
+def tolerance_map(
+    ref8: F64, tol: Tolerance, sub_texel_bits: int | None = None, chain_gain: float = 0.0
+) -> F64:
     bits = sub_texel_bits if sub_texel_bits is not None else tol.sub_texel_bits
     contrast = _neighbourhood(ref8, "max") - _neighbourhood(ref8, "min")
-    return np.asarray(
-        np.minimum(tol.cap_lsb, tol.base_lsb + contrast * (2.0**-bits) * tol.texel_gain)
-    )
+    extra = tol.pass_lsb * chain_gain
+    t = tol.base_lsb + extra + contrast * (2.0**-bits) * tol.texel_gain
+    return np.asarray(np.minimum(tol.cap_lsb + extra, t))
 
 
 def coverage_of(frame: npt.NDArray[np.uint8], clear: tuple[float, ...]) -> npt.NDArray[np.bool_]:
@@ -96,11 +98,22 @@ def judge(
     again: npt.NDArray[np.uint8] | None,
     tol: Tolerance = DEFAULT,
     sub_texel_bits: int | None = None,
+    check_registration: bool = True,
+    chain_gain: float = 0.0,
 ) -> Judgement:
+    """Judge ``out`` (and its repeat ``again``) against the float64 reference.
+
+    ``primitive`` is the reference's per-pixel primitive map (−1 background)
+    that defines coverage and the edge band.  ``check_registration`` is off
+    for post-processed frames, where every pixel is drawn and glow covers the
+    background, so coverage cannot be read back from the picture; the pixel
+    test still sees a flip or shift there through the textured faces.
+    ``chain_gain`` is the gain of the render-texture chain behind the frame
+    (0 for a single pass; see ``tolerance``)."""
     ref8 = reference_u8_float(ref)
     o = out.astype(np.float64)
     err = np.abs(o - ref8)
-    t_map = tolerance_map(ref8, tol, sub_texel_bits)
+    t_map = tolerance_map(ref8, tol, sub_texel_bits, chain_gain)
     band = edge_band(primitive)
     interior = ~band
     over_interior = np.any(err > t_map, axis=-1) & interior
@@ -129,8 +142,10 @@ def judge(
         "band_pixels_inadmissible": n_band_bad,
         "edge_band_pixels": int(band.sum()),
         "covered_pixels": n_cov,
-        "coverage_iou": round(iou, 5),
-        "centroid_shift_px": round(shift, 4) if math.isfinite(shift) else None,
+        "coverage_iou": round(iou, 5) if check_registration else None,
+        "centroid_shift_px": (round(shift, 4) if math.isfinite(shift) else None)
+        if check_registration
+        else None,
         "tolerance_lsb": [round(float(t_map.min()), 3), round(float(t_map.max()), 3)],
         "deterministic": None if again is None else bool(np.array_equal(out, again)),
     }
@@ -155,7 +170,9 @@ def judge(
         reasons.append(f"{n_band_bad} edge-band pixel(s) match no neighbouring reference value")
     elif n_band_bad:
         reasons.append(f"{n_band_bad} edge-band pixel(s) match no neighbouring reference value")
-    if iou < tol.min_iou or not math.isfinite(shift) or shift > tol.max_centroid_shift:
+    if check_registration and (
+        iou < tol.min_iou or not math.isfinite(shift) or shift > tol.max_centroid_shift
+    ):
         fail = True
         reasons.append(
             f"coverage does not register: IoU {iou:.4f} (min {tol.min_iou}), centroid shift "

@@ -19,6 +19,13 @@ where the terms come from the specs:
   gain on the texel value.
 * ``cap`` (4 LSB) bounds T, so high-contrast areas cannot hide a real error.
 
+Post-processed frames (a chain of RGBA8 render textures, as bloom) add
+``pass_lsb`` × the chain's gain to T and to the cap: every intermediate
+target rounds to 8 bits, where two conformant GPUs may differ by one LSB,
+and later passes amplify that (bloom: the bright pass's slope
+1 / (1 − threshold) times the bloom intensity; the blur's weights sum to 1
+and the screen blend's slope is at most 1).
+
 Edges are judged differently: a pixel whose 3×3 neighbourhood in the
 reference holds more than one primitive (or background) lies in the edge
 band, where coverage depends on sub-pixel snapping.  There either
@@ -40,6 +47,7 @@ class Tolerance:
     texel_gain: float = 2.0
     sub_texel_bits: int = 8
     cap_lsb: float = 4.0
+    pass_lsb: float = 1.0
     # Pixels over T outside the edge band that still only WARN (a fraction of
     # the covered pixels); more FAIL.
     warn_fraction: float = 0.0002

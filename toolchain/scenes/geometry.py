@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -57,6 +58,44 @@ def cube(
     )
 
 
+def spheroid(
+    radii: tuple[float, float, float] = (0.5, 0.6, 0.5), segments: int = 32, rings: int = 16
+) -> Mesh:
+    """An ellipsoid (a UV sphere scaled by ``radii``): ``segments`` around the y
+    axis, ``rings`` from the top pole (v = 0) to the bottom (v = 1); u runs once
+    around, with a duplicated seam column so uv stays continuous per triangle.
+    ``2 * segments * (rings - 1)`` triangles (960 for the defaults)."""
+    pos, uv, normal = [], [], []
+    for r in range(rings + 1):
+        theta = np.pi * r / rings
+        for k in range(segments + 1):
+            phi = 2.0 * np.pi * k / segments
+            unit = np.array(
+                [np.sin(theta) * np.sin(phi), np.cos(theta), np.sin(theta) * np.cos(phi)]
+            )
+            pos.append(unit * np.asarray(radii))
+            normal.append(unit / np.asarray(radii) / np.linalg.norm(unit / np.asarray(radii)))
+            uv.append((k / segments, r / rings))
+    idx = []
+    row = segments + 1
+    for r in range(rings):
+        for k in range(segments):
+            a, b = r * row + k, r * row + k + 1
+            c, d = (r + 1) * row + k + 1, (r + 1) * row + k
+            if r > 0:
+                idx.append((a, b, c))
+            if r < rings - 1:
+                idx.append((a, c, d))
+    return Mesh(
+        {
+            "POSITION0": np.asarray(pos, dtype=np.float32),
+            "TEXCOORD0": np.asarray(uv, dtype=np.float32),
+            "NORMAL0": np.asarray(normal, dtype=np.float32),
+        },
+        np.asarray(idx, dtype=np.uint32),
+    )
+
+
 def quad() -> Mesh:
     """A full-screen quad in clip space (z = 0.5), uv (0,0) top-left, for post-processing."""
     pos = [(-1, 1, 0.5), (1, 1, 0.5), (1, -1, 0.5), (-1, -1, 0.5)]
@@ -70,4 +109,4 @@ def quad() -> Mesh:
     )
 
 
-GEOMETRY = {"cube": cube, "quad": quad}
+GEOMETRY: dict[str, Callable[..., Mesh]] = {"cube": cube, "spheroid": spheroid, "quad": quad}

@@ -1,25 +1,13 @@
 """Scene files: ``hlsl/scenes/*.toml``.
 
-Schema (every key but ``effect``, ``technique`` and ``reference`` optional)::
+Schema.  A scene draws one object (the keys at the top level) or several
+(``[[objects]]`` tables with the same keys), optionally followed by bloom::
 
     name = "lamp-face"              # default: the file name without .toml
     description = "..."
-    effect = "lamp.fx"              # file under the source folder
-    technique = "Lamp"              # a technique of that effect (its passes draw in order)
-    reference = "lamp"              # the NumPy reference model (toolchain.engines.ref.models)
-    size = [256, 256]               # width, height in pixels, 1..4096
+    order = 100                     # scenes list by (order, file name): the report's order
+    size = [320, 240]               # width, height in pixels, 1..4096
     clear_color = [r, g, b, a]      # 0..1
-
-    [geometry]
-    kind = "cube"                   # cube | quad
-    size = 1.0                      # cube edge
-    uv_scale = [1.0, 1.0]           # face uv = [0,1]² * uv_scale + uv_offset
-    uv_offset = [0.0, 0.0]
-
-    [transform]                     # the WORLD matrix: scale, then rotate x, y, z, then translate
-    scale = [1, 1, 1]
-    rotate = [0, 0, 0]              # degrees about x, y, z
-    translate = [0, 0, 0]
 
     [camera]                        # VIEW (look-at) and PROJECTION (perspective), as XNA builds them
     eye = [0, 0, 3]
@@ -29,11 +17,39 @@ Schema (every key but ``effect``, ``technique`` and ``reference`` optional)::
     near = 0.1
     far = 100.0
 
+    # one object: these keys at the top level; several: repeat them in [[objects]]
+    effect = "lamp.fx"              # file under the source folder
+    technique = "Lamp"              # a technique of that effect (its first pass draws)
+    reference = "lamp"              # the NumPy reference model (toolchain.engines.ref.models)
+
+    [geometry]
+    kind = "cube"                   # cube | spheroid | quad
+    size = 1.0                      # cube edge
+    uv_scale = [1.0, 1.0]           # cube face uv = [0,1]² * uv_scale + uv_offset
+    uv_offset = [0.0, 0.0]
+    radii = [0.5, 0.6, 0.5]         # spheroid semi-axes
+    segments = 32                   # spheroid: around the axis
+    rings = 16                      # spheroid: pole to pole
+
+    [transform]                     # the WORLD matrix: scale, then rotate x, y, z, then translate
+    scale = [1, 1, 1]
+    rotate = [0, 0, 0]              # degrees about x, y, z
+    translate = [0, 0, 0]
+
     [uniforms]                      # by HLSL parameter name; numbers or lists of numbers
     lightPower = 1.5
 
     [textures]                      # by texture parameter name
     paperTexture = { generator = "paper", size = 256, seed = 7 }   # or { file = "x.png" }
+
+    [bloom]                         # optional: bloom.fx after the scene, as the game does
+    threshold = 0.3                 # BrightPass bloomThreshold
+    sigma = 2.5                     # Gaussian blur standard deviation, in bloom-target pixels
+    downsample = 2                  # bloom targets are size / downsample
+    bloom_intensity = 1.2
+    base_intensity = 1.0
+    bloom_saturation = 1.0
+    base_saturation = 1.0
 
 Parameters whose semantic is WORLD, VIEW, PROJECTION, VIEWPROJECTION,
 WORLDVIEWPROJECTION or CAMERAPOSITION are bound from the transform and
@@ -54,22 +70,27 @@ from toolchain.diagnostics import Coord, Diagnostic, LanternError
 from toolchain.frontend.source import display_path
 
 MAX_SIZE = 4096
+_OBJECT_KEYS = {"effect", "technique", "reference", "geometry", "transform", "uniforms", "textures"}
 _TOP_KEYS = {
     "name",
     "description",
-    "effect",
-    "technique",
-    "reference",
+    "order",
     "size",
     "clear_color",
-    "geometry",
-    "transform",
     "camera",
-    "uniforms",
-    "textures",
-}
-_SECTIONS: dict[str, dict[str, Any]] = {
-    "geometry": {"kind": "cube", "size": 1.0, "uv_scale": [1.0, 1.0], "uv_offset": [0.0, 0.0]},
+    "objects",
+    "bloom",
+} | _OBJECT_KEYS
+_TABLES: dict[str, dict[str, Any]] = {
+    "geometry": {
+        "kind": "cube",
+        "size": 1.0,
+        "uv_scale": [1.0, 1.0],
+        "uv_offset": [0.0, 0.0],
+        "radii": [0.5, 0.6, 0.5],
+        "segments": 32,
+        "rings": 16,
+    },
     "transform": {
         "scale": [1.0, 1.0, 1.0],
         "rotate": [0.0, 0.0, 0.0],
@@ -83,7 +104,19 @@ _SECTIONS: dict[str, dict[str, Any]] = {
         "near": 0.1,
         "far": 100.0,
     },
+    "bloom": {
+        "threshold": 0.3,
+        "sigma": 2.5,
+        "downsample": 2,
+        "bloom_intensity": 1.2,
+        "base_intensity": 1.0,
+        "bloom_saturation": 1.0,
+        "base_saturation": 1.0,
+    },
 }
+_POSITIVE = {"size", "fov_y", "near", "far", "sigma"}
+_INT_RANGES = {"segments": (3, 256), "rings": (2, 256), "downsample": (1, 8)}
+GEOMETRY_KINDS = ("cube", "spheroid", "quad")
 
 
 @dataclass
@@ -95,72 +128,220 @@ class TextureSource:
 
 
 @dataclass
+class SceneObject:
+    where: str  # "" for a top-level object, "objects[2]." for the third [[objects]] table
+    effect: str
+    technique: str
+    reference: str
+    geometry: dict[str, Any]
+    transform: dict[str, Any]
+    uniforms: dict[str, Any]
+    textures: dict[str, TextureSource] = field(default_factory=dict)
+
+
+@dataclass
 class Scene:
     name: str
     path: Path
     display: str
     description: str
-    effect: str
-    technique: str
-    reference: str
     width: int
     height: int
     clear_color: tuple[float, float, float, float]
-    geometry: dict[str, Any]
-    transform: dict[str, Any]
     camera: dict[str, Any]
-    uniforms: dict[str, Any]
-    textures: dict[str, TextureSource] = field(default_factory=dict)
+    objects: list[SceneObject]
+    bloom: dict[str, Any] | None = None
+    order: int = 100
+
+    @property
+    def effect(self) -> str:
+        return ", ".join(dict.fromkeys(o.effect for o in self.objects))
+
+    @property
+    def technique(self) -> str:
+        return ", ".join(dict.fromkeys(o.technique for o in self.objects))
+
+    @property
+    def reference(self) -> str:
+        return ", ".join(dict.fromkeys(o.reference for o in self.objects))
 
 
-class _Reader:
+class SceneText:
+    """Finds the line of a field (TOML parsers give no positions)."""
+
     def __init__(self, path: Path, text: str) -> None:
         self.path = path
         self.display = display_path(path)
         self.lines = text.splitlines()
-        self.errors: list[Diagnostic] = []
 
-    def line_of(self, section: str | None, key: str | None) -> int:
-        """Best-effort line of ``key`` in ``[section]`` (TOML parsers give no positions)."""
-        in_section = section is None
+    def line_of(self, field_path: str) -> int:
+        """``"size"``, ``"camera.eye"``, ``"objects[1].uniforms.lightPower"`` → a line number:
+        the key's own line, else its table's header, else the nearest enclosing table's."""
+        places: dict[str, int] = {}
+        table = ""
+        objects = -1
         for i, line in enumerate(self.lines, 1):
-            stripped = line.strip()
-            if stripped.startswith("["):
-                in_section = section is not None and stripped.strip("[] ") == section
-                if key is None and in_section:
-                    return i
+            s = line.strip()
+            if s.startswith("[[") and s.strip("[] ") == "objects":
+                objects += 1
+                table = f"objects[{objects}]"
+            elif s.startswith("["):
+                name = s.strip("[] ")
+                table = f"objects[{objects}]{name[7:]}" if name.startswith("objects.") else name
+            else:
+                m = re.match(r"^([A-Za-z0-9_-]+)\s*=", s)
+                if not m:
+                    continue
+                places.setdefault(f"{table}.{m.group(1)}" if table else m.group(1), i)
                 continue
-            if in_section and key is not None and re.match(rf"^{re.escape(key)}\s*=", stripped):
-                return i
+            places.setdefault(table, i)
+        path = field_path
+        while path:
+            if path in places:
+                return places[path]
+            path = path.rpartition(".")[0]
         return 1
 
-    def fail(
-        self, section: str | None, key: str | None, message: str, code: str = "FX6001"
-    ) -> None:
-        where = ".".join(x for x in (section, key) if x)
-        prefix = f"{where}: " if where else ""
-        self.errors.append(
-            Diagnostic(Coord(self.display, self.line_of(section, key), 1), prefix + message, code)
-        )
 
-    def number(self, section: str | None, key: str, value: Any, lo: float | None = None) -> float:
+class _Reader:
+    def __init__(self, path: Path, text: str) -> None:
+        self.where = SceneText(path, text)
+        self.errors: list[Diagnostic] = []
+
+    def fail(self, field_path: str, message: str, code: str = "FX6001") -> None:
+        prefix = f"{field_path}: " if field_path else ""
+        line = self.where.line_of(field_path) if field_path else 1
+        self.errors.append(Diagnostic(Coord(self.where.display, line, 1), prefix + message, code))
+
+    def number(self, field_path: str, value: Any, positive: bool = False) -> float:
         if isinstance(value, bool) or not isinstance(value, (int, float)):
-            self.fail(section, key, f"must be a number, not {_kind(value)}")
-            return 0.0
-        if lo is not None and value <= lo:
-            self.fail(section, key, f"must be greater than {lo:g}")
+            self.fail(field_path, f"must be a number, not {_kind(value)}")
+            return 1.0
+        if positive and value <= 0:
+            self.fail(field_path, "must be greater than 0")
         return float(value)
 
-    def vector(self, section: str | None, key: str, value: Any, n: int) -> list[float]:
+    def vector(self, field_path: str, value: Any, n: int) -> list[float]:
         if not isinstance(value, list) or len(value) != n:
-            self.fail(section, key, f"must be a list of {n} numbers")
+            self.fail(field_path, f"must be a list of {n} numbers")
             return [0.0] * n
-        return [self.number(section, key, v) for v in value]
+        return [self.number(field_path, v) for v in value]
+
+    def table(self, prefix: str, name: str, given: Any) -> dict[str, Any]:
+        path = f"{prefix}{name}"
+        if given is None:
+            given = {}
+        if not isinstance(given, dict):
+            self.fail(path, "must be a table")
+            given = {}
+        defaults = _TABLES[name]
+        merged = dict(defaults)
+        for key, value in given.items():
+            fp = f"{path}.{key}"
+            if key not in defaults:
+                self.fail(fp, f"unknown key (expected one of {', '.join(defaults)})")
+                continue
+            d = defaults[key]
+            if isinstance(d, list):
+                merged[key] = self.vector(fp, value, len(d))
+            elif isinstance(d, (bool, str)):
+                if not isinstance(value, str):
+                    self.fail(fp, f"must be a string, not {_kind(value)}")
+                merged[key] = value
+            elif isinstance(d, int):
+                lo, hi = _INT_RANGES[key]
+                if isinstance(value, bool) or not isinstance(value, int) or not lo <= value <= hi:
+                    self.fail(fp, f"must be a whole number {lo}..{hi}")
+                else:
+                    merged[key] = value
+            else:
+                merged[key] = self.number(fp, value, key in _POSITIVE)
+        return merged
 
 
 def _kind(value: Any) -> str:
-    return {str: "a string", bool: "a boolean", list: "a list", dict: "a table"}.get(
-        type(value), type(value).__name__
+    kinds = {str: "a string", bool: "a boolean", list: "a list", dict: "a table"}
+    return kinds.get(type(value), type(value).__name__)
+
+
+def _flatten(values: list[Any]) -> list[Any]:
+    out: list[Any] = []
+    for v in values:
+        out.extend(_flatten(v) if isinstance(v, list) else [v])
+    return out
+
+
+def _object(r: _Reader, data: dict[str, Any], prefix: str, base: Path) -> SceneObject:
+    strings = {}
+    for key in ("effect", "technique", "reference"):
+        value = data.get(key)
+        if not isinstance(value, str) or not value:
+            if key in data:
+                r.fail(f"{prefix}{key}", f"{key} must be a non-empty string")
+            else:
+                r.fail(prefix.rstrip("."), f"missing required key {key}")
+            value = ""
+        strings[key] = value
+    geometry = r.table(prefix, "geometry", data.get("geometry"))
+    if geometry["kind"] not in GEOMETRY_KINDS:
+        r.fail(
+            f"{prefix}geometry.kind",
+            f"unknown geometry {geometry['kind']!r} ({', '.join(GEOMETRY_KINDS)})",
+        )
+    transform = r.table(prefix, "transform", data.get("transform"))
+    uniforms = data.get("uniforms", {})
+    if not isinstance(uniforms, dict):
+        r.fail(f"{prefix}uniforms", "must be a table")
+        uniforms = {}
+    for key, value in uniforms.items():
+        flat = _flatten(value) if isinstance(value, list) else [value]
+        if not flat or not all(
+            isinstance(v, (int, float)) and not isinstance(v, bool) for v in flat
+        ):
+            r.fail(
+                f"{prefix}uniforms.{key}",
+                f"must be a number or a list of numbers, not {_kind(value)}",
+            )
+    textures: dict[str, TextureSource] = {}
+    tex = data.get("textures", {})
+    if not isinstance(tex, dict):
+        r.fail(f"{prefix}textures", "must be a table")
+        tex = {}
+    for key, value in tex.items():
+        fp = f"{prefix}textures.{key}"
+        if not isinstance(value, dict):
+            r.fail(fp, 'must be a table such as { generator = "paper" } or { file = "x.png" }')
+            continue
+        gen, file = value.get("generator"), value.get("file")
+        if (gen is None) == (file is None):
+            r.fail(fp, "needs exactly one of generator or file")
+            continue
+        if gen is not None and gen != "paper":
+            r.fail(fp, f"unknown generator {gen!r} (paper)")
+            continue
+        tsize, seed = value.get("size", 256), value.get("seed", 7)
+        if not isinstance(tsize, int) or isinstance(tsize, bool) or not 1 <= tsize <= MAX_SIZE:
+            r.fail(fp, f"size must be a whole number 1..{MAX_SIZE}")
+            continue
+        if not isinstance(seed, int) or isinstance(seed, bool):
+            r.fail(fp, "seed must be a whole number")
+            continue
+        fpath = None
+        if file is not None:
+            fpath = (base / str(file)).resolve()
+            if not fpath.is_file():
+                r.fail(fp, f"no such image file {file}")
+                continue
+        textures[key] = TextureSource(gen, fpath, tsize, seed)
+    return SceneObject(
+        prefix,
+        strings["effect"],
+        strings["technique"],
+        strings["reference"],
+        geometry,
+        transform,
+        dict(uniforms),
+        textures,
     )
 
 
@@ -185,23 +366,10 @@ def load_scene(path: Path) -> Scene:
     r = _Reader(path, text)
     for key in data:
         if key not in _TOP_KEYS:
-            r.fail(None, key, f"unknown key (expected one of {', '.join(sorted(_TOP_KEYS))})")
-    strings = {}
-    for key in ("effect", "technique", "reference"):
-        value = data.get(key)
-        if not isinstance(value, str) or not value:
-            r.fail(
-                None,
-                key if key in data else None,
-                f"{key} must be a non-empty string"
-                if key in data
-                else f"missing required key {key}",
-            )  # noqa: E501
-            value = ""
-        strings[key] = value
+            r.fail(key, f"unknown key (expected one of {', '.join(sorted(_TOP_KEYS))})")
     name = data.get("name", path.stem)
     if not isinstance(name, str) or not re.fullmatch(r"[A-Za-z0-9][A-Za-z0-9_.-]*", name):
-        r.fail(None, "name", "must be letters, digits, '-', '_' or '.'")
+        r.fail("name", "must be letters, digits, '-', '_' or '.'")
         name = path.stem
     size = data.get("size", [256, 256])
     width = height = 256
@@ -209,87 +377,48 @@ def load_scene(path: Path) -> Scene:
         not isinstance(size, list)
         or len(size) != 2
         or not all(isinstance(v, int) and not isinstance(v, bool) for v in size)
-    ):  # noqa: E501
-        r.fail(None, "size", "must be [width, height] in whole pixels")
+    ):
+        r.fail("size", "must be [width, height] in whole pixels")
     elif not all(1 <= v <= MAX_SIZE for v in size):
-        r.fail(None, "size", f"each side must be 1..{MAX_SIZE} pixels, not {size[0]}x{size[1]}")
+        r.fail("size", f"each side must be 1..{MAX_SIZE} pixels, not {size[0]}x{size[1]}")
     else:
         width, height = size
-    clear = r.vector(None, "clear_color", data.get("clear_color", [0.0, 0.0, 0.0, 1.0]), 4)
-    sections: dict[str, dict[str, Any]] = {}
-    for section, defaults in _SECTIONS.items():
-        given = data.get(section, {})
-        if not isinstance(given, dict):
-            r.fail(section, None, "must be a table")
-            given = {}
-        merged = dict(defaults)
-        for key, value in given.items():
-            if key not in defaults:
-                r.fail(section, key, f"unknown key (expected one of {', '.join(defaults)})")
-                continue
-            d = defaults[key]
-            if isinstance(d, list):
-                merged[key] = r.vector(section, key, value, len(d))
-            elif isinstance(d, float):
-                merged[key] = r.number(
-                    section, key, value, 0.0 if key in ("size", "fov_y", "near", "far") else None
-                )
-            else:
-                if not isinstance(value, str):
-                    r.fail(section, key, f"must be a string, not {_kind(value)}")
-                merged[key] = value
-        sections[section] = merged
-    if sections["geometry"]["kind"] not in ("cube", "quad"):
-        r.fail(
-            "geometry", "kind", f"unknown geometry {sections['geometry']['kind']!r} (cube, quad)"
-        )
-    cam = sections["camera"]
-    if cam["near"] >= cam["far"]:
-        r.fail("camera", "far", "must be greater than near")
-    uniforms = data.get("uniforms", {})
-    if not isinstance(uniforms, dict):
-        r.fail("uniforms", None, "must be a table")
-        uniforms = {}
-    for key, value in uniforms.items():
-        flat = value if isinstance(value, list) else [value]
-        if not flat or not all(
-            isinstance(v, (int, float)) and not isinstance(v, bool) for v in _flatten(flat)
-        ):
-            r.fail("uniforms", key, f"must be a number or a list of numbers, not {_kind(value)}")
-    textures: dict[str, TextureSource] = {}
-    tex = data.get("textures", {})
-    if not isinstance(tex, dict):
-        r.fail("textures", None, "must be a table")
-        tex = {}
-    for key, value in tex.items():
-        if not isinstance(value, dict):
+    order = data.get("order", 100)
+    if isinstance(order, bool) or not isinstance(order, int):
+        r.fail("order", "must be a whole number")
+        order = 100
+    clear = r.vector("clear_color", data.get("clear_color", [0.0, 0.0, 0.0, 1.0]), 4)
+    camera = r.table("", "camera", data.get("camera"))
+    if camera["near"] >= camera["far"]:
+        r.fail("camera.far", "must be greater than near")
+    objects: list[SceneObject] = []
+    listed = data.get("objects")
+    single = {k: v for k, v in data.items() if k in _OBJECT_KEYS}
+    if listed is not None:
+        if single:
             r.fail(
-                "textures",
-                key,
-                'must be a table such as { generator = "paper" } or { file = "x.png" }',
+                sorted(single)[0], "a scene with [[objects]] keeps every object's keys inside them"
             )
-            continue
-        gen, file = value.get("generator"), value.get("file")
-        if (gen is None) == (file is None):
-            r.fail("textures", key, "needs exactly one of generator or file")
-            continue
-        if gen is not None and gen != "paper":
-            r.fail("textures", key, f"unknown generator {gen!r} (paper)")
-            continue
-        tsize, seed = value.get("size", 256), value.get("seed", 7)
-        if not isinstance(tsize, int) or isinstance(tsize, bool) or not 1 <= tsize <= MAX_SIZE:
-            r.fail("textures", key, f"size must be a whole number 1..{MAX_SIZE}")
-            continue
-        if not isinstance(seed, int) or isinstance(seed, bool):
-            r.fail("textures", key, "seed must be a whole number")
-            continue
-        fpath = None
-        if file is not None:
-            fpath = (path.parent / str(file)).resolve()
-            if not fpath.is_file():
-                r.fail("textures", key, f"no such image file {file}")
-                continue
-        textures[key] = TextureSource(gen, fpath, tsize, seed)
+        if (
+            not isinstance(listed, list)
+            or not listed
+            or not all(isinstance(o, dict) for o in listed)
+        ):
+            r.fail("objects", "must be one or more [[objects]] tables")
+        else:
+            for i, o in enumerate(listed):
+                for key in o:
+                    if key not in _OBJECT_KEYS:
+                        r.fail(
+                            f"objects[{i}].{key}",
+                            f"unknown key (expected one of {', '.join(sorted(_OBJECT_KEYS))})",
+                        )
+                objects.append(_object(r, o, f"objects[{i}].", path.parent))
+    else:
+        objects.append(_object(r, single, "", path.parent))
+    bloom = r.table("", "bloom", data["bloom"]) if "bloom" in data else None
+    if bloom is not None and not 0 <= bloom["threshold"] < 1:
+        r.fail("bloom.threshold", "must be in [0, 1)")
     if r.errors:
         raise LanternError(r.errors)
     return Scene(
@@ -297,25 +426,13 @@ def load_scene(path: Path) -> Scene:
         path=path.resolve(),
         display=display,
         description=str(data.get("description", "")),
-        effect=strings["effect"],
-        technique=strings["technique"],
-        reference=strings["reference"],
         width=width,
         height=height,
         clear_color=(clear[0], clear[1], clear[2], clear[3]),
-        geometry=sections["geometry"],
-        transform=sections["transform"],
-        camera=sections["camera"],
-        uniforms=dict(uniforms),
-        textures=textures,
+        camera=camera,
+        objects=objects,
+        bloom=bloom,
     )
-
-
-def _flatten(values: list[Any]) -> list[Any]:
-    out: list[Any] = []
-    for v in values:
-        out.extend(_flatten(v) if isinstance(v, list) else [v])
-    return out
 
 
 def scene_files(config: Config) -> list[Path]:
@@ -332,6 +449,7 @@ def load_scenes(paths: list[Path]) -> list[Scene]:
             scenes.append(load_scene(p))
         except LanternError as exc:
             errors.extend(exc.diagnostics)
+    scenes.sort(key=lambda s: (s.order, s.path.name))
     names = [s.name for s in scenes]
     for s in scenes:
         if names.count(s.name) > 1:

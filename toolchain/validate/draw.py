@@ -18,11 +18,12 @@ from typing import Any
 import numpy as np
 import numpy.typing as npt
 
+from toolchain.compile.spirv import reflect
 from toolchain.diagnostics import Coord, Diagnostic, EnvironmentProblem, LanternError
-from toolchain.engines.base import DrawCall, Texture, VertexAttribute
+from toolchain.engines.base import DrawCall, RenderPass, Texture, VertexAttribute
 from toolchain.frontend.source import display_path
 from toolchain.scenes import geometry, xna
-from toolchain.scenes.loader import Scene, TextureSource
+from toolchain.scenes.loader import Scene, SceneText, TextureSource
 
 _NUMERIC = re.compile(r"^(bool|int|uint|dword|half|float|double)([1-4])?(?:x([1-4]))?$")
 SEMANTIC_BINDINGS = (
@@ -69,12 +70,15 @@ def _shape(type_name: str) -> tuple[int, int] | None:
     return 1, int(m.group(2) or 1)
 
 
-def camera_matrices(scene: Scene) -> dict[str, npt.NDArray[np.float64]]:
-    t = scene.transform
-    world = xna.scale(t["scale"])
-    for axis, deg in zip("xyz", t["rotate"], strict=True):
-        world = world @ xna.rotation(axis, deg)
-    world = world @ xna.translation(t["translate"])
+def camera_matrices(
+    scene: Scene, transform: dict[str, Any] | None
+) -> dict[str, npt.NDArray[np.float64]]:
+    world = np.identity(4)
+    if transform is not None:
+        world = xna.scale(transform["scale"])
+        for axis, deg in zip("xyz", transform["rotate"], strict=True):
+            world = world @ xna.rotation(axis, deg)
+        world = world @ xna.translation(transform["translate"])
     c = scene.camera
     view = xna.look_at(c["eye"], c["target"], c["up"])
     proj = xna.perspective(c["fov_y"], scene.width / scene.height, c["near"], c["far"])
@@ -123,7 +127,7 @@ def _pack(block: bytearray, u: dict[str, Any], value: npt.NDArray[np.float64]) -
     )
     values = value.reshape(count, rows, cols)
     is_matrix = _NUMERIC.match(u["type"]) and _NUMERIC.match(u["type"]).group(3)  # type: ignore[union-attr]
-    element = (u["size"] + 15) // 16 * 16 if count > 1 else 0
+    element = u["size"] // count if count > 1 else 0  # std140 array stride
     for k in range(count):
         base = offset + k * element
         m = values[k]
@@ -138,176 +142,335 @@ def _pack(block: bytearray, u: dict[str, Any], value: npt.NDArray[np.float64]) -
             block[base : base + len(raw)] = raw
 
 
-def build_draw(scene: Scene, gen: Generated) -> tuple[DrawCall, list[str]]:
-    """The DrawCall of a scene (first pass of its technique) and any warnings."""
-    effects = gen.manifest.get("effects", {})
-    errors: list[Diagnostic] = []
-    warnings: list[str] = []
+@dataclass
+class _Binding:
+    """What one draw needs from the scene: where errors point, and its values."""
 
-    def fail(field: str, message: str) -> LanternError:
-        from toolchain.scenes.loader import _Reader
+    prefix: str  # field-path prefix in the scene file: "", "objects[1].", "bloom."
+    effect: str
+    technique: str
+    reference: str
+    mesh: geometry.Mesh
+    matrices: dict[str, npt.NDArray[np.float64]]
+    uniforms: dict[str, Any]
+    textures: dict[str, TextureSource | str]  # texture parameter -> source, or a render-target name
 
-        r = _Reader(scene.path, scene.path.read_text(encoding="utf-8"))
-        section, _, key = field.rpartition(".")
-        return LanternError(
-            [
-                Diagnostic(
-                    Coord(scene.display, r.line_of(section or None, key), 1),
-                    f"{field}: {message}",
-                    "FX6004",
+
+class _Binder:
+    def __init__(self, scene: Scene, gen: Generated) -> None:
+        self.scene = scene
+        self.gen = gen
+        self.errors: list[Diagnostic] = []
+        self.warnings: list[str] = []
+        self._text: SceneText | None = None
+
+    def fail(self, field: str, message: str) -> None:
+        if self._text is None:
+            self._text = SceneText(self.scene.path, self.scene.path.read_text(encoding="utf-8"))
+        line = self._text.line_of(field)
+        self.errors.append(
+            Diagnostic(Coord(self.scene.display, line, 1), f"{field}: {message}", "FX6004")
+        )
+
+    def draw(self, b: _Binding) -> DrawCall | None:
+        effects = self.gen.manifest.get("effects", {})
+        entry = next((e for e in effects.values() if e.get("source") == b.effect), None)
+        if entry is None:
+            known = ", ".join(sorted(e.get("source", "?") for e in effects.values()))
+            self.fail(
+                f"{b.prefix}effect",
+                f"unknown effect {b.effect!r} (built effects: {known or 'none'})",
+            )
+            return None
+        tech = next((t for t in entry["techniques"] if t["name"] == b.technique), None)
+        if tech is None:
+            known = ", ".join(t["name"] for t in entry["techniques"])
+            self.fail(
+                f"{b.prefix}technique",
+                f"{b.effect} has no technique {b.technique!r} (it has {known})",
+            )
+            return None
+        from toolchain.engines.ref.models import known_models
+
+        if b.reference not in known_models():
+            self.fail(
+                f"{b.prefix}reference",
+                f"unknown reference model {b.reference!r} (known: {', '.join(known_models())})",
+            )
+            return None
+        p = tech["passes"][0]
+        if len(tech["passes"]) > 1:
+            self.warnings.append(
+                f"technique {tech['name']} has {len(tech['passes'])} passes; the first is drawn"
+            )
+        n_errors = len(self.errors)
+        block = bytearray(entry["uniform_block"]["size"])
+        values: dict[str, Any] = {}
+        by_name = {u["name"]: u for u in entry["uniforms"]}
+        for key in b.uniforms:
+            if key not in by_name:
+                self.fail(
+                    f"{b.prefix}uniforms.{key}",
+                    f"{b.effect} has no parameter {key} (it has {', '.join(by_name)})",
                 )
-            ]
-        )  # noqa: E501
-
-    entry = next((e for e in effects.values() if e.get("source") == scene.effect), None)
-    if entry is None:
-        known = ", ".join(sorted(e.get("source", "?") for e in effects.values()))
-        raise fail("effect", f"unknown effect {scene.effect!r} (built effects: {known or 'none'})")
-    tech = next((t for t in entry["techniques"] if t["name"] == scene.technique), None)
-    if tech is None:
-        known = ", ".join(t["name"] for t in entry["techniques"])
-        raise fail(
-            "technique", f"{scene.effect} has no technique {scene.technique!r} (it has {known})"
-        )
-    from toolchain.engines.ref.models import known_models
-
-    if scene.reference not in known_models():
-        raise fail(
-            "reference",
-            f"unknown reference model {scene.reference!r} (known: {', '.join(known_models())})",
-        )
-    p = tech["passes"][0]
-    if len(tech["passes"]) > 1:
-        warnings.append(
-            f"technique {tech['name']} has {len(tech['passes'])} passes; only the first is drawn"
-        )
-    mats = camera_matrices(scene)
-    block = bytearray(entry["uniform_block"]["size"])
-    values: dict[str, Any] = {}
-    by_name = {u["name"]: u for u in entry["uniforms"]}
-    for key in scene.uniforms:
-        if key not in by_name:
-            errors.extend(
-                fail(
-                    f"uniforms.{key}",
-                    f"{scene.effect} has no parameter {key} (it has {', '.join(by_name)})",
-                ).diagnostics
-            )
-    for u in entry["uniforms"]:
-        shape = _shape(u["type"])
-        if shape is None:
-            errors.extend(
-                fail(
-                    f"uniforms.{u['name']}", f"parameter type {u['type']} cannot be set"
-                ).diagnostics
-            )
-            continue
-        count = 1
-        for n in u["array"]:
-            count *= n
-        want = shape[0] * shape[1] * count
-        if u["name"] in scene.uniforms:
-            raw = np.asarray(scene.uniforms[u["name"]], dtype=np.float64).reshape(-1)
-        elif (u.get("semantic") or "").upper() in SEMANTIC_BINDINGS:
-            raw = np.asarray(mats[u["semantic"].upper()], dtype=np.float64).reshape(-1)
-        elif u.get("default") is not None:
-            raw = np.asarray(u["default"], dtype=np.float64).reshape(-1)
-            if raw.size == 1 and want > 1:
-                raw = np.repeat(raw, want)
-        else:
-            errors.extend(
-                fail(f"uniforms.{u['name']}", "has no value: set it in [uniforms]").diagnostics
-            )
-            continue
-        if raw.size != want:
-            errors.extend(
-                fail(
-                    f"uniforms.{u['name']}",
-                    f"{u['type']}{''.join(f'[{n}]' for n in u['array'])} "
-                    f"needs {want} number(s), got {raw.size}",
-                ).diagnostics
-            )
-            continue
-        if u["offset"] is None:
-            continue
-        _pack(block, u, raw)
-        value = raw.reshape((count, *shape)) if count > 1 else raw.reshape(shape)
-        values[u["name"]] = value[0] if shape[0] == 1 and count == 1 else value
-    textures: list[Texture] = []
-    for s in entry["samplers"]:
-        tex_name = s["texture"]
-        src = scene.textures.get(tex_name) if tex_name else None
-        if src is None:
-            errors.extend(
-                fail(
-                    "textures",
-                    f"sampler {s['name']} reads texture {tex_name}, which the scene does not set",
-                ).diagnostics
-            )  # noqa: E501
-            continue
-        st = s["states"]
-        textures.append(
-            Texture(
+        for u in entry["uniforms"]:
+            field = f"{b.prefix}uniforms.{u['name']}"
+            shape = _shape(u["type"])
+            if shape is None:
+                self.fail(field, f"parameter type {u['type']} cannot be set")
+                continue
+            count = 1
+            for n in u["array"]:
+                count *= n
+            want = shape[0] * shape[1] * count
+            semantic = (u.get("semantic") or "").upper()
+            if u["name"] in b.uniforms:
+                raw = np.asarray(b.uniforms[u["name"]], dtype=np.float64).reshape(-1)
+            elif semantic in SEMANTIC_BINDINGS:
+                raw = np.asarray(b.matrices[semantic], dtype=np.float64).reshape(-1)
+            elif u.get("default") is not None:
+                raw = np.asarray(u["default"], dtype=np.float64).reshape(-1)
+                if raw.size == 1 and want > 1:
+                    raw = np.repeat(raw, want)
+            else:
+                self.fail(field, "has no value: set it in [uniforms]")
+                continue
+            if raw.size != want:
+                dims = "".join(f"[{n}]" for n in u["array"])
+                self.fail(field, f"{u['type']}{dims} needs {want} number(s), got {raw.size}")
+                continue
+            if u["offset"] is None:
+                continue
+            _pack(block, u, raw)
+            value = raw.reshape((count, *shape)) if count > 1 else raw.reshape(shape)
+            values[u["name"]] = value[0] if shape[0] == 1 and count == 1 else value
+        textures: list[Texture] = []
+        read = self.gen.read
+        spirv = {st: read(p["stages"][st]["files"]["spv"]["path"]) for st in ("vert", "frag")}
+        # glslang drops samplers a pass does not use; bind exactly those it kept.
+        used = set(reflect(spirv["vert"]).bindings) | set(reflect(spirv["frag"]).bindings)
+        samplers = [s for s in entry["samplers"] if s["name"] in used]
+        sampled = {s["texture"] for s in entry["samplers"]}
+        for key in b.textures:
+            if key not in sampled:
+                self.fail(f"{b.prefix}textures.{key}", f"{b.effect} samples no texture {key}")
+        for s in samplers:
+            src = b.textures.get(s["texture"]) if s["texture"] else None
+            if src is None:
+                self.fail(
+                    f"{b.prefix}textures",
+                    f"sampler {s['name']} reads texture {s['texture']}, which the scene does not set",
+                )  # noqa: E501
+                continue
+            st = s["states"]
+            common: dict[str, Any] = dict(
                 sampler=s["name"],
                 binding=s["binding"],
-                rgba=texture_image(src),
                 min_filter=st["min_filter"],
                 mag_filter=st["mag_filter"],
                 mip_filter=st["mip_filter"],
                 address_u=st["address_u"],
                 address_v=st["address_v"],
-                border_color=tuple(float(x) for x in st["border_color"]),  # type: ignore[arg-type]
+                border_color=tuple(float(x) for x in st["border_color"]),
+            )
+            if isinstance(src, str):
+                textures.append(Texture(rgba=_PLACEHOLDER, render_target=src, **common))
+            else:
+                textures.append(Texture(rgba=texture_image(src), **common))
+        attributes = []
+        for vi in p["vertex_inputs"]:
+            stream = b.mesh.streams.get(vi["semantic"])
+            if stream is None:
+                self.fail(
+                    f"{b.prefix}geometry.kind",
+                    f"the mesh has no {vi['semantic']} stream for {tech['name']}",
+                )
+                continue
+            attributes.append(
+                VertexAttribute(vi["semantic"], vi["location"], vi["name"], stream.shape[1])
+            )
+        if len(self.errors) > n_errors:
+            return None
+        glsl = {
+            d: {st: read(p["stages"][st]["files"][d]["path"]).decode() for st in ("vert", "frag")}
+            for d in ("330", "120")
+        }
+        scene = self.scene
+        return DrawCall(
+            width=scene.width,
+            height=scene.height,
+            spirv=spirv,
+            glsl=glsl,
+            attributes=attributes,
+            vertices={a.semantic: b.mesh.streams[a.semantic] for a in attributes},
+            indices=b.mesh.indices,
+            uniform_block=bytes(block),
+            textures=textures,
+            clear_color=scene.clear_color,
+            reference=b.reference,
+            uniforms=values,
+        )
+
+
+_PLACEHOLDER = np.zeros((1, 1, 4), dtype=np.uint8)
+BLOOM_EFFECT = "bloom.fx"
+BLOOM_TAPS = 15
+
+
+def gaussian_taps(
+    sigma: float, texel: tuple[float, float], taps: int = BLOOM_TAPS
+) -> tuple[list[float], list[float]]:
+    """Offsets (uv, flattened float2s) and normalised weights of a 1-D Gaussian on texel centres."""
+    ks = np.arange(taps) - taps // 2
+    w = np.exp(-(ks.astype(np.float64) ** 2) / (2.0 * sigma * sigma))
+    w /= w.sum()
+    offsets = [float(v) for k in ks for v in (k * texel[0], k * texel[1])]
+    return offsets, [float(x) for x in w]
+
+
+def build_job(scene: Scene, gen: Generated) -> tuple[list[RenderPass], list[str]]:
+    """The passes a scene renders: its objects into the frame, or, with [bloom],
+    into a "scene" render texture followed by bloom.fx's extract, two blur
+    passes and the combine into the frame.  Raises LanternError naming the
+    scene file, line and field for anything that does not bind."""
+    binder = _Binder(scene, gen)
+    draws: list[DrawCall] = []
+    for obj in scene.objects:
+        mats = camera_matrices(scene, obj.transform)
+        try:
+            mesh = geometry.GEOMETRY[obj.geometry["kind"]](**_geometry_args(obj.geometry))
+        except ValueError as exc:
+            binder.fail(f"{obj.where}geometry", str(exc))
+            continue
+        d = binder.draw(
+            _Binding(
+                obj.where,
+                obj.effect,
+                obj.technique,
+                obj.reference,
+                mesh,
+                mats,
+                obj.uniforms,
+                dict(obj.textures),
             )
         )
-    for key in scene.textures:
-        if key not in {s["texture"] for s in entry["samplers"]}:
-            errors.extend(
-                fail(f"textures.{key}", f"{scene.effect} samples no texture {key}").diagnostics
+        if d is not None:
+            draws.append(d)
+    if binder.errors:
+        raise LanternError(binder.errors)
+    w, h = scene.width, scene.height
+    if scene.bloom is None:
+        return [RenderPass("frame", w, h, scene.clear_color, draws)], binder.warnings
+    bl = scene.bloom
+    bw, bh = max(1, w // bl["downsample"]), max(1, h // bl["downsample"])
+    quad = geometry.quad()
+    mats = camera_matrices(scene, None)
+
+    def post(
+        technique: str, reference: str, uniforms: dict[str, Any], textures: dict[str, str]
+    ) -> DrawCall:
+        d = binder.draw(
+            _Binding(
+                "bloom.", BLOOM_EFFECT, technique, reference, quad, mats, uniforms, dict(textures)
             )
-    if errors:
-        raise LanternError(errors)
-    mesh = geometry.GEOMETRY[scene.geometry["kind"]](**_geometry_args(scene))
-    attributes = []
-    for vi in p["vertex_inputs"]:
-        stream = mesh.streams.get(vi["semantic"])
-        if stream is None:
-            raise fail(
-                "geometry.kind",
-                f"{scene.geometry['kind']} has no {vi['semantic']} stream for {tech['name']}",
-            )
-        attributes.append(
-            VertexAttribute(vi["semantic"], vi["location"], vi["name"], stream.shape[1])
         )
-    spirv = {st: gen.read(p["stages"][st]["files"]["spv"]["path"]) for st in ("vert", "frag")}
-    glsl = {
-        d: {st: gen.read(p["stages"][st]["files"][d]["path"]).decode() for st in ("vert", "frag")}
-        for d in ("330", "120")
+        if d is None:
+            raise LanternError(binder.errors)
+        return d
+
+    shared = {
+        "bloomThreshold": bl["threshold"],
+        "bloomIntensity": bl["bloom_intensity"],
+        "baseIntensity": bl["base_intensity"],
+        "bloomSaturation": bl["bloom_saturation"],
+        "baseSaturation": bl["base_saturation"],
     }
-    draw = DrawCall(
-        width=scene.width,
-        height=scene.height,
-        spirv=spirv,
-        glsl=glsl,
-        attributes=attributes,
-        vertices={a.semantic: mesh.streams[a.semantic] for a in attributes},
-        indices=mesh.indices,
-        uniform_block=bytes(block),
-        textures=textures,
-        clear_color=scene.clear_color,
-        reference=scene.reference,
-        uniforms=values,
-    )
-    return draw, warnings
+    zero_taps = {"sampleOffsets": [0.0] * (2 * BLOOM_TAPS), "sampleWeights": [0.0] * BLOOM_TAPS}
+    h_off, h_w = gaussian_taps(bl["sigma"], (1.0 / bw, 0.0))
+    v_off, v_w = gaussian_taps(bl["sigma"], (0.0, 1.0 / bh))
+    black = (0.0, 0.0, 0.0, 1.0)
+    passes = [
+        RenderPass("scene", w, h, scene.clear_color, draws),
+        RenderPass(
+            "bright",
+            bw,
+            bh,
+            black,
+            [
+                post(
+                    "BrightPass",
+                    "bloom_extract",
+                    {**shared, **zero_taps},
+                    {"sceneTexture": "scene"},
+                )
+            ],
+        ),
+        RenderPass(
+            "blur_h",
+            bw,
+            bh,
+            black,
+            [
+                post(
+                    "Blur",
+                    "bloom_blur",
+                    {**shared, "sampleOffsets": h_off, "sampleWeights": h_w},
+                    {"sourceTexture": "bright"},
+                )
+            ],
+        ),
+        RenderPass(
+            "blur_v",
+            bw,
+            bh,
+            black,
+            [
+                post(
+                    "Blur",
+                    "bloom_blur",
+                    {**shared, "sampleOffsets": v_off, "sampleWeights": v_w},
+                    {"sourceTexture": "blur_h"},
+                )
+            ],
+        ),
+        RenderPass(
+            "frame",
+            w,
+            h,
+            scene.clear_color,
+            [
+                post(
+                    "Combine",
+                    "bloom_combine",
+                    {**shared, **zero_taps},
+                    {"sceneTexture": "scene", "bloomTexture": "blur_v"},
+                )
+            ],
+        ),
+    ]
+    for rp in passes[1:]:
+        for d in rp.draws:
+            d.width, d.height = rp.width, rp.height
+    return passes, binder.warnings
 
 
-def _geometry_args(scene: Scene) -> dict[str, Any]:
-    g = scene.geometry
+def build_draw(scene: Scene, gen: Generated) -> tuple[DrawCall, list[str]]:
+    """The single DrawCall of a one-object scene without bloom."""
+    passes, warnings = build_job(scene, gen)
+    if len(passes) != 1 or len(passes[0].draws) != 1:
+        raise ValueError(f"scene {scene.name} is not a single draw")
+    return passes[0].draws[0], warnings
+
+
+def _geometry_args(g: dict[str, Any]) -> dict[str, Any]:
     if g["kind"] == "cube":
         return {
             "size": g["size"],
             "uv_scale": tuple(g["uv_scale"]),
             "uv_offset": tuple(g["uv_offset"]),
         }
+    if g["kind"] == "spheroid":
+        return {"radii": tuple(g["radii"]), "segments": g["segments"], "rings": g["rings"]}
     return {}
 
 

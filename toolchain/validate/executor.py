@@ -4,7 +4,7 @@ An engine that crashes (a driver segfault), hangs or cannot start takes only
 its own process down: the parent reports that backend ``unavailable`` (or
 its cases failed) with the reason, and the other backend still runs.  The
 child is forked before any GL or Vulkan state exists in the parent, renders
-every draw twice (determinism is part of the verdict) and sends the frames
+every job twice (determinism is part of the verdict) and sends the frames
 back through a pipe.
 
 Backend cases: ``gl330`` (GLSL 330, core context), ``gl120`` (GLSL 120,
@@ -20,7 +20,7 @@ import traceback
 from dataclasses import dataclass, field
 from typing import Any
 
-from toolchain.engines.base import DrawCall, EngineInfo, EngineUnavailable
+from toolchain.engines.base import EngineInfo, EngineUnavailable, RenderPass
 
 CASES = {"gl": [("gl330", "330"), ("gl120", "120")], "vk": [("vk", "330")]}
 TIMEOUT_S = 600.0
@@ -52,7 +52,9 @@ def make_engine(backend: str, options: dict[str, Any]) -> Any:
     raise ValueError(f"unknown backend {backend}")
 
 
-def _child(backend: str, options: dict[str, Any], draws: dict[str, DrawCall], conn: Any) -> None:
+def _child(
+    backend: str, options: dict[str, Any], jobs: dict[str, list[RenderPass]], conn: Any
+) -> None:
     try:
         engine = make_engine(backend, options)
         info = engine.open()
@@ -64,12 +66,14 @@ def _child(backend: str, options: dict[str, Any], draws: dict[str, DrawCall], co
         return
     frames: dict[tuple[str, str], Any] = {}
     errors: dict[tuple[str, str], str] = {}
-    for name, draw in draws.items():
+    for name, job in jobs.items():
         for case, dialect in CASES[backend]:
-            draw.dialect = dialect
+            for rp in job:
+                for draw in rp.draws:
+                    draw.dialect = dialect
             try:
-                first = engine.render(draw).rgba
-                second = engine.render(draw).rgba
+                first = engine.render_passes(job).rgba
+                second = engine.render_passes(job).rgba
                 frames[(name, case)] = (first, second)
             except Exception as exc:
                 lines = traceback.format_exception_only(type(exc), exc)
@@ -78,10 +82,12 @@ def _child(backend: str, options: dict[str, Any], draws: dict[str, DrawCall], co
     conn.send(("ok", info, frames, errors))
 
 
-def start(backend: str, options: dict[str, Any], draws: dict[str, DrawCall]) -> tuple[Any, Any]:
+def start(
+    backend: str, options: dict[str, Any], jobs: dict[str, list[RenderPass]]
+) -> tuple[Any, Any]:
     ctx = mp.get_context("fork")
     parent, child = ctx.Pipe(duplex=False)
-    proc = ctx.Process(target=_child, args=(backend, options, draws, child), daemon=True)
+    proc = ctx.Process(target=_child, args=(backend, options, jobs, child), daemon=True)
     proc.start()
     child.close()
     return proc, parent

@@ -20,13 +20,13 @@ from toolchain.compare.judge import cross, judge
 from toolchain.compare.tolerance import Tolerance
 from toolchain.config import Config
 from toolchain.diagnostics import Diagnostic, EnvironmentProblem, LanternError
-from toolchain.engines.base import DrawCall
+from toolchain.engines.base import RenderPass
 from toolchain.frontend.source import display_path
 from toolchain.report.images import error_mask, heatmap, png_bytes
 from toolchain.report.writer import write_report
 from toolchain.scenes.loader import Scene, load_scenes, scene_files
 from toolchain.validate import executor
-from toolchain.validate.draw import build_draw, load_generated, verify_hashes
+from toolchain.validate.draw import build_job, load_generated, verify_hashes
 
 FULL_SCALE_LSB = 16.0
 
@@ -48,6 +48,13 @@ def select_scenes(args: argparse.Namespace, config: Config) -> list[Scene]:
     return scenes
 
 
+def chain_gain(scene: Scene) -> float:
+    """How much the render-texture chain after the scene amplifies a rounding difference."""
+    if scene.bloom is None:
+        return 0.0
+    return float(scene.bloom["bloom_intensity"] / (1.0 - scene.bloom["threshold"]))
+
+
 def run_validate(args: argparse.Namespace, config: Config) -> int:
     started = time.monotonic()
     backends = [b.strip() for b in args.backends.split(",") if b.strip()]
@@ -64,11 +71,11 @@ def run_validate(args: argparse.Namespace, config: Config) -> int:
                 f"warning: {len(odd)} file(s) in {display_path(folder)} differ from the manifest "
                 f"(rendering them as they are): {', '.join(odd[:4])}{' …' if len(odd) > 4 else ''}"
             )
-    draws: dict[str, DrawCall] = {}
+    jobs: dict[str, list[RenderPass]] = {}
     errors: list[Diagnostic] = []
     for s in scenes:
         try:
-            draws[s.name], warnings = build_draw(s, gen)
+            jobs[s.name], warnings = build_job(s, gen)
         except LanternError as exc:
             errors.extend(exc.diagnostics)
             continue
@@ -80,15 +87,24 @@ def run_validate(args: argparse.Namespace, config: Config) -> int:
     children = {}
     for b in backends:
         executor.progress(
-            f"starting {b} ({', '.join(c for c, _ in executor.CASES[b])}) on {len(draws)} scene(s)"
+            f"starting {b} ({', '.join(c for c, _ in executor.CASES[b])}) on {len(jobs)} scene(s)"
         )
-        children[b] = executor.start(b, options, draws)
+        children[b] = executor.start(b, options, jobs)
     ref_engine = executor.make_engine("ref", {})
     ref_info = ref_engine.open()
     refs = {}
-    for name, draw in draws.items():
+    edges = {}
+    for name, job in jobs.items():
         executor.progress(f"reference {name}")
-        refs[name] = ref_engine.render(draw)
+        refs[name] = ref_engine.render_passes(job)
+        if len(job) > 1:
+            # Post-processing: the final pass is one quad, so the edges that matter
+            # are the scene pass's; render it alone for its primitive map.
+            first = job[0]
+            alone = ref_engine.render_passes(
+                [RenderPass("frame", first.width, first.height, first.clear_color, first.draws)]
+            )  # noqa: E501
+            edges[name] = alone.primitive
     runs = {b: executor.collect(b, *children[b]) for b in backends}
     for b, r in runs.items():
         if r.unavailable:
@@ -133,7 +149,18 @@ def run_validate(args: argparse.Namespace, config: Config) -> int:
                     )
                 else:
                     first, second = r.frames[key]
-                    j = judge(ref.rgba, ref.primitive, s.clear_color, first, second, tol, bits)
+                    post = s.name in edges
+                    j = judge(
+                        ref.rgba,
+                        edges.get(s.name, ref.primitive),
+                        s.clear_color,
+                        first,
+                        second,
+                        tol,
+                        bits,
+                        check_registration=not post,
+                        chain_gain=chain_gain(s),
+                    )
                     band = j.band
                     outputs[case] = first
                     base = f"images/{s.name}/{case}"
@@ -223,7 +250,9 @@ def run_validate(args: argparse.Namespace, config: Config) -> int:
         "tolerance_text": (
             f"|u8 − 255·ref| ≤ min({tol.cap_lsb:g}, {tol.base_lsb:g} + local contrast · 2^−subTexelBits · "
             f"{tol.texel_gain:g}) LSB inside faces; either neighbouring value in the edge band; "
-            f"coverage IoU ≥ {tol.min_iou}, centroid shift ≤ {tol.max_centroid_shift} px; renders bit-identical twice"
+            f"coverage IoU ≥ {tol.min_iou}, centroid shift ≤ {tol.max_centroid_shift} px; renders bit-identical "
+            f"twice; post-processed frames add {tol.pass_lsb:g} LSB × the chain's gain (bloom: intensity / "
+            "(1 − threshold)) to T and the cap"
         ),
     }
     report_dir = (args.report or config.report).resolve()

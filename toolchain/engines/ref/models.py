@@ -223,3 +223,144 @@ class Lamp:
         glow = (0.5 * lamp_color) * paper
         result: FloatArray = lit + glow
         return result
+
+
+@register("lamp_scene_light")
+class LampSceneLight(Lamp):
+    """lamp.fx technique LampSceneLight: the seed's lamp plus light picked up from the scene."""
+
+    def pixel(
+        self, varyings: Mapping[str, FloatArray], u: Mapping[str, Any], sample: Sampler
+    ) -> FloatArray:
+        # float4 paper = tex2D(smp0, input.TexCoord);
+        paper = sample("smp0", by_semantic(varyings, "TEXCOORD0")[:, :2])
+        # float through = 0.5 + 0.5 * dot(normalize(input.ViewDir), normalize(sceneLightDir));
+        through = 0.5 + 0.5 * dot(
+            normalize(by_semantic(varyings, "TEXCOORD2")[:, :3]),
+            normalize(uniform(u, "sceneLightDir", 3)[None, :]),
+        )
+        # return LampPS(input) + float4(sceneLightColor.rgb * paper.rgb * through, 0);
+        pickup = np.zeros_like(paper)
+        pickup[:, :3] = uniform(u, "sceneLightColor", 4)[None, :3] * paper[:, :3] * through
+        result: FloatArray = super().pixel(varyings, u, sample) + pickup
+        return result
+
+
+@register("fin_lamp")
+class FinLamp(Lamp):
+    """fin_lamp.fx technique FinLamp: the accordion-fin lantern (same vertex shader as the lamp)."""
+
+    def pixel(
+        self, varyings: Mapping[str, FloatArray], u: Mapping[str, Any], sample: Sampler
+    ) -> FloatArray:
+        world_pos = by_semantic(varyings, "TEXCOORD1")[:, :3]
+        view_dir = by_semantic(varyings, "TEXCOORD2")[:, :3]  # interpolated, not renormalised
+        uv = by_semantic(varyings, "TEXCOORD0")[:, :2]
+        # float3 lightDelta = input.WorldPos.xyz - worldLightPos;
+        light_delta = world_pos - uniform(u, "worldLightPos", 3)[None, :]
+        # float3 axis = normalize(mul(float4(0, 1, 0, 0), world).xyz);
+        axis = normalize((np.array([[0.0, 1.0, 0.0, 0.0]]) @ matrix(u, "world"))[:, :3])
+        # float along = dot(lightDelta, axis); float3 across = lightDelta - along * axis;
+        along = dot(light_delta, axis)
+        across = light_delta - along * axis
+        # float stretched = length(across / hotspotStretch + along * axis);
+        stretched = length(across / scalar(u, "hotspotStretch") + along * axis)
+        # float lightIntensity = 1 - saturate(pow(stretched, lightPower) * lightBrightness);
+        intensity = 1.0 - saturate(
+            np.power(stretched, scalar(u, "lightPower")) * scalar(u, "lightBrightness")
+        )
+        # float pleat = abs(2 * frac(input.TexCoord.y * finCount) - 1);
+        t = uv[:, 1:2] * scalar(u, "finCount")
+        pleat = np.abs(2.0 * (t - np.floor(t)) - 1.0)
+        # float fin = 1 - finDepth * pleat;
+        fin = 1.0 - scalar(u, "finDepth") * pleat
+        paper = sample("smp0", uv)
+        # float view = dot(input.ViewDir, normalize(lightDelta));
+        view = dot(view_dir, normalize(light_delta))
+        light_color = uniform(u, "lightColor", 4)[None, :]
+        lamp_color = uniform(u, "lampColor", 4)[None, :]
+        # color = view * lightIntensity * fin * paper * lightColor
+        #       + (.5 * lampColor) * paper * (0.75 + 0.25 * fin)
+        result: FloatArray = view * intensity * fin * paper * light_color + (
+            0.5 * lamp_color
+        ) * paper * (0.75 + 0.25 * fin)
+        return result
+
+
+class _Quad:
+    """bloom.fx QuadVS: the corners are clip-space positions already."""
+
+    def vertex(
+        self, inputs: Mapping[str, FloatArray], u: Mapping[str, Any]
+    ) -> tuple[FloatArray, dict[str, FloatArray]]:
+        # output.Position = float4(input.Pos, 1); output.TexCoord = input.TexCoord;
+        clip = homogeneous(by_semantic(inputs, "POSITION0"))
+        return clip, {"TEXCOORD0": by_semantic(inputs, "TEXCOORD0")[:, :2]}
+
+
+_CLAMP_LINEAR = {
+    "min_filter": "linear",
+    "mag_filter": "linear",
+    "mip_filter": "none",
+    "address_u": "clamp",
+    "address_v": "clamp",
+}
+
+
+@register("bloom_extract")
+class BloomExtract(_Quad):
+    samplers = {"sceneSampler": _CLAMP_LINEAR}
+
+    def pixel(
+        self, varyings: Mapping[str, FloatArray], u: Mapping[str, Any], sample: Sampler
+    ) -> FloatArray:
+        # float4 c = tex2D(sceneSampler, uv);
+        c = sample("sceneSampler", by_semantic(varyings, "TEXCOORD0")[:, :2])
+        # return saturate((c - bloomThreshold) / (1 - bloomThreshold));
+        t = scalar(u, "bloomThreshold")
+        return saturate((c - t) / (1.0 - t))
+
+
+@register("bloom_blur")
+class BloomBlur(_Quad):
+    samplers = {"sourceSampler": _CLAMP_LINEAR}
+
+    def pixel(
+        self, varyings: Mapping[str, FloatArray], u: Mapping[str, Any], sample: Sampler
+    ) -> FloatArray:
+        uv = by_semantic(varyings, "TEXCOORD0")[:, :2]
+        offsets = np.asarray(u["sampleOffsets"], dtype=np.float64).reshape(-1, 2)
+        weights = np.asarray(u["sampleWeights"], dtype=np.float64).reshape(-1)
+        # for (i = 0; i < TAPS; i++) sum += tex2D(sourceSampler, uv + sampleOffsets[i]) * sampleWeights[i];
+        total = np.zeros((uv.shape[0], 4))
+        for offset, weight in zip(offsets, weights, strict=True):
+            total += sample("sourceSampler", uv + offset[None, :]) * weight
+        return total
+
+
+def _saturation(c: FloatArray, amount: float) -> FloatArray:
+    # float luma = dot(c, float3(0.2126, 0.7152, 0.0722)); return lerp(luma.xxx, c, amount);
+    luma = c @ np.array([[0.2126], [0.7152], [0.0722]])
+    result: FloatArray = luma + (c - luma) * amount
+    return result
+
+
+@register("bloom_combine")
+class BloomCombine(_Quad):
+    samplers = {"sceneSampler": _CLAMP_LINEAR, "bloomSampler": _CLAMP_LINEAR}
+
+    def pixel(
+        self, varyings: Mapping[str, FloatArray], u: Mapping[str, Any], sample: Sampler
+    ) -> FloatArray:
+        uv = by_semantic(varyings, "TEXCOORD0")[:, :2]
+        base = sample("sceneSampler", uv)
+        glow = sample("bloomSampler", uv)
+        # b = saturate(Saturation(base.rgb, baseSaturation) * baseIntensity), likewise g
+        b = saturate(
+            _saturation(base[:, :3], scalar(u, "baseSaturation")) * scalar(u, "baseIntensity")
+        )
+        g = saturate(
+            _saturation(glow[:, :3], scalar(u, "bloomSaturation")) * scalar(u, "bloomIntensity")
+        )
+        # return float4(1 - (1 - b) * (1 - g), base.a);
+        return np.concatenate([1.0 - (1.0 - b) * (1.0 - g), base[:, 3:4]], axis=1)

@@ -12,6 +12,8 @@ layout(std140) uniform Globals
     highp float lightBrightness;
     highp vec4 lightColor;
     highp vec4 lampColor;
+    highp vec4 sceneLightColor;
+    highp vec3 sceneLightDir;
 } globals;
 
 uniform highp sampler2D smp0;

@@ -13,6 +13,8 @@ layout(binding = 0, std140) uniform Globals
     float lightBrightness;
     vec4 lightColor;
     vec4 lampColor;
+    vec4 sceneLightColor;
+    vec3 sceneLightDir;
 } globals;
 
 layout(binding = 1) uniform sampler2D smp0;

@@ -10,6 +10,8 @@ layout(set = 0, binding = 0, std140) uniform Globals
     float lightBrightness;
     vec4 lightColor;
     vec4 lampColor;
+    vec4 sceneLightColor;
+    vec3 sceneLightDir;
 } globals;
 
 layout(set = 0, binding = 1) uniform sampler2D smp0;

@@ -5,21 +5,25 @@
 [[vk::binding(0, 0)]] cbuffer Globals : register(b0)
 {
 #line 5 "lamp.fx"
-    float4x4 world;
+    float4x4 world : packoffset(c0.x);
 #line 6 "lamp.fx"
-    float4x4 viewProjection;
+    float4x4 viewProjection : packoffset(c4.x);
 #line 7 "lamp.fx"
-    float3 worldLightPos;
+    float3 worldLightPos : packoffset(c8.x);
 #line 8 "lamp.fx"
-    float3 cameraPos;
+    float3 cameraPos : packoffset(c9.x);
 #line 9 "lamp.fx"
-    float lightPower;
+    float lightPower : packoffset(c9.w);
 #line 10 "lamp.fx"
-    float lightBrightness;
+    float lightBrightness : packoffset(c10.x);
 #line 11 "lamp.fx"
-    float4 lightColor;
+    float4 lightColor : packoffset(c11.x);
 #line 12 "lamp.fx"
-    float4 lampColor;
+    float4 lampColor : packoffset(c12.x);
+#line 79 "lamp.fx"
+    float4 sceneLightColor : packoffset(c13.x);
+#line 80 "lamp.fx"
+    float3 sceneLightDir : packoffset(c14.x);
 };
 #line 15 "lamp.fx"
 [[vk::binding(1, 0)]] sampler2D smp0 : register(s0);
@@ -63,6 +67,15 @@ float4 LampPS(VertexShaderOutput input) : COLOR0
 
     float4 color = (dot(input.ViewDir, worldLightDir) * lightIntensity * paper * lightColor) + (.5 * lampColor) * paper;
     return color;
+}
+#line 82 "lamp.fx"
+float4 LampSceneLightPS(VertexShaderOutput input) : COLOR0
+{
+    float4 paper = tex2D(smp0, input.TexCoord);
+
+
+    float through = 0.5 + 0.5 * dot(normalize(input.ViewDir), normalize(sceneLightDir));
+    return LampPS(input) + float4(sceneLightColor.rgb * paper.rgb * through, 0);
 }
 #line 1 "lantern-wrapper"
 void lantern_main(

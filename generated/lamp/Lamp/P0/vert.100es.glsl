@@ -1,6 +1,6 @@
 #version 100
 
-uniform vec4 Globals[13];
+uniform vec4 Globals[15];
 attribute vec3 a_POSITION0;
 attribute vec2 a_TEXCOORD0;
 varying vec2 v_TEXCOORD0;

@@ -13,6 +13,8 @@ layout(binding = 0, std140) uniform Globals
     float lightBrightness;
     vec4 lightColor;
     vec4 lampColor;
+    vec4 sceneLightColor;
+    vec3 sceneLightDir;
 } globals;
 
 layout(location = 0) in vec3 a_POSITION0;

@@ -1,0 +1,33 @@
+#version 330
+#ifdef GL_ARB_shading_language_420pack
+#extension GL_ARB_shading_language_420pack : require
+#endif
+
+layout(binding = 0, std140) uniform Globals
+{
+    layout(row_major) mat4 world;
+    layout(row_major) mat4 viewProjection;
+    vec3 worldLightPos;
+    vec3 cameraPos;
+    float lightPower;
+    float lightBrightness;
+    vec4 lightColor;
+    vec4 lampColor;
+    vec4 sceneLightColor;
+    vec3 sceneLightDir;
+} globals;
+
+layout(binding = 1) uniform sampler2D smp0;
+
+in vec2 v_TEXCOORD0;
+in vec4 v_TEXCOORD1;
+in vec3 v_TEXCOORD2;
+layout(location = 0) out vec4 o_COLOR0;
+
+void main()
+{
+    vec3 _233 = v_TEXCOORD1.xyz - globals.worldLightPos;
+    vec4 _249 = texture(smp0, v_TEXCOORD0);
+    o_COLOR0 = ((_249 * (dot(v_TEXCOORD2, normalize(_233)) * (1.0 - clamp(pow(length(_233), globals.lightPower) * globals.lightBrightness, 0.0, 1.0)))) * globals.lightColor + ((globals.lampColor * 0.5) * _249)) + vec4((globals.sceneLightColor.xyz * texture(smp0, v_TEXCOORD0).xyz) * (0.5 * dot(normalize(v_TEXCOORD2), normalize(globals.sceneLightDir)) + 0.5), 0.0);
+}
+

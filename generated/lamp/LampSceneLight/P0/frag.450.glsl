@@ -1,0 +1,30 @@
+#version 450
+
+layout(set = 0, binding = 0, std140) uniform Globals
+{
+    layout(row_major) mat4 world;
+    layout(row_major) mat4 viewProjection;
+    vec3 worldLightPos;
+    vec3 cameraPos;
+    float lightPower;
+    float lightBrightness;
+    vec4 lightColor;
+    vec4 lampColor;
+    vec4 sceneLightColor;
+    vec3 sceneLightDir;
+} globals;
+
+layout(set = 0, binding = 1) uniform sampler2D smp0;
+
+layout(location = 0) in vec2 v_TEXCOORD0;
+layout(location = 1) in vec4 v_TEXCOORD1;
+layout(location = 2) in vec3 v_TEXCOORD2;
+layout(location = 0) out vec4 o_COLOR0;
+
+void main()
+{
+    vec3 _233 = v_TEXCOORD1.xyz - globals.worldLightPos;
+    vec4 _249 = texture(smp0, v_TEXCOORD0);
+    o_COLOR0 = fma(_249 * (dot(v_TEXCOORD2, normalize(_233)) * (1.0 - clamp(pow(length(_233), globals.lightPower) * globals.lightBrightness, 0.0, 1.0))), globals.lightColor, (globals.lampColor * 0.5) * _249) + vec4((globals.sceneLightColor.xyz * texture(smp0, v_TEXCOORD0).xyz) * fma(0.5, dot(normalize(v_TEXCOORD2), normalize(globals.sceneLightDir)), 0.5), 0.0);
+}
+

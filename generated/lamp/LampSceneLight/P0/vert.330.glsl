@@ -1,0 +1,38 @@
+#version 330
+#ifdef GL_ARB_shading_language_420pack
+#extension GL_ARB_shading_language_420pack : require
+#endif
+
+layout(binding = 0, std140) uniform Globals
+{
+    layout(row_major) mat4 world;
+    layout(row_major) mat4 viewProjection;
+    vec3 worldLightPos;
+    vec3 cameraPos;
+    float lightPower;
+    float lightBrightness;
+    vec4 lightColor;
+    vec4 lampColor;
+    vec4 sceneLightColor;
+    vec3 sceneLightDir;
+} globals;
+
+layout(location = 0) in vec3 a_POSITION0;
+layout(location = 8) in vec2 a_TEXCOORD0;
+out vec2 v_TEXCOORD0;
+out vec4 v_TEXCOORD1;
+out vec3 v_TEXCOORD2;
+
+mat4 spvWorkaroundRowMajor(mat4 wrap) { return wrap; }
+
+void main()
+{
+    vec4 _168 = spvWorkaroundRowMajor(globals.world) * vec4(a_POSITION0, 1.0);
+    vec4 _173 = _168 / vec4(_168.w);
+    gl_Position = spvWorkaroundRowMajor(globals.viewProjection) * _173;
+    v_TEXCOORD0 = a_TEXCOORD0;
+    v_TEXCOORD1 = _173;
+    v_TEXCOORD2 = normalize(globals.cameraPos - _173.xyz);
+    gl_Position.z = 2.0 * gl_Position.z - gl_Position.w;
+}
+

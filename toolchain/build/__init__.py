@@ -1,0 +1,1 @@
+"""generated/: what build writes, the manifest, and the staleness check."""

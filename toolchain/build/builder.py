@@ -1,0 +1,341 @@
+"""``lantern build`` and ``lantern check``.
+
+The plan: every ``*.fx`` in the source folder (any case of the suffix).  An
+effect whose input hash — the toolchain's own code, the tool versions, and
+the effect and every file it includes — matches the manifest is fresh and
+costs no compiler process; the others compile, in parallel.  ``check``
+compares the expected tree with the disk and writes nothing.  ``build``
+writes only what differs, each file atomically (a temporary file in the same
+folder, then rename), the manifest last; a build with any error writes
+nothing.  A lock file serialises concurrent builds of one output folder.
+"""
+
+from __future__ import annotations
+
+import fcntl
+import hashlib
+import json
+import os
+import tempfile
+from collections.abc import Iterator
+from concurrent.futures import ThreadPoolExecutor
+from contextlib import contextmanager
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from toolchain import __version__
+from toolchain.build import manifest as mf
+from toolchain.compile import tools
+from toolchain.compile.pipeline import PassOutput, compile_pass
+from toolchain.diagnostics import Coord, Diagnostic, LanternError
+from toolchain.frontend.effect import load_effect
+from toolchain.frontend.source import display_path
+from toolchain.translate.unit import Unit, translate_pass
+
+MANIFEST = "manifest.json"
+OWNED_SUFFIXES = (".hlsl", ".spv", ".glsl", ".json")
+
+
+@dataclass
+class Plan:
+    expected: dict[str, bytes] = field(default_factory=dict)  # path under output -> content
+    compiled: list[str] = field(default_factory=list)  # effects that needed compiling
+    diagnostics: list[Diagnostic] = field(default_factory=list)
+
+
+@dataclass
+class Difference:
+    stale: list[str]
+    missing: list[str]
+    extra: list[str]
+
+    def __bool__(self) -> bool:
+        return bool(self.stale or self.missing or self.extra)
+
+
+def effect_files(source: Path) -> list[Path]:
+    if not source.is_dir():
+        return []
+    return sorted(p for p in source.iterdir() if p.is_file() and p.suffix.lower() == ".fx")
+
+
+def _fingerprint() -> str:
+    """Hash of the compiler's own code and templates: a changed compiler means stale outputs."""
+    h = hashlib.sha256(__version__.encode())
+    pkg = Path(__file__).resolve().parent.parent
+    for sub in ("frontend", "translate", "compile", "build"):
+        for f in sorted((pkg / sub).rglob("*")):
+            if f.suffix in (".py", ".j2"):
+                h.update(f.relative_to(pkg).as_posix().encode())
+                h.update(f.read_bytes())
+    return h.hexdigest()
+
+
+def input_hash(
+    source: Path, names: list[str], fingerprint: str, versions: dict[str, str]
+) -> str | None:
+    h = hashlib.sha256(fingerprint.encode())
+    h.update(json.dumps(versions, sort_keys=True).encode())
+    for name in names:
+        try:
+            data = (source / name).read_bytes()
+        except OSError:
+            return None
+        h.update(name.encode() + b"\0" + hashlib.sha256(data).digest())
+    return h.hexdigest()
+
+
+def _read_manifest(output: Path) -> dict[str, Any]:
+    try:
+        data = json.loads((output / MANIFEST).read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        return {}
+    return data if isinstance(data, dict) and data.get("schema") == mf.SCHEMA else {}
+
+
+def _compile_effect(
+    path: Path, source: Path, fingerprint: str, versions: dict[str, str], jobs: int
+) -> tuple[dict[str, Any], dict[str, bytes]]:  # noqa: E501
+    effect = load_effect(path, source, __version__)
+    names = [f.name for f in effect.pp.files]
+    digest = input_hash(source, names, fingerprint, versions) or ""
+    units: dict[tuple[str, str], dict[str, Unit]] = {}
+    errors: list[Diagnostic] = []
+    for t in effect.techniques:
+        for p in t.passes:
+            try:
+                units[(t.name, p.name)] = translate_pass(effect, t, p, __version__)
+            except LanternError as exc:
+                errors.extend(exc.diagnostics)
+    if errors:
+        raise LanternError(errors)
+    keys = list(units)
+    outputs: dict[tuple[str, str], tuple[PassOutput, dict[str, Unit]]] = {}
+    techniques = {t.name: t for t in effect.techniques}
+
+    def work(key: tuple[str, str]) -> PassOutput:
+        t = techniques[key[0]]
+        p = next(p for p in t.passes if p.name == key[1])
+        return compile_pass(effect, t, p, units[key])
+
+    with ThreadPoolExecutor(max_workers=max(1, jobs)) as pool:
+        results = list(pool.map(_capture(work), keys))
+    for key, (result, error) in zip(keys, results, strict=True):
+        if error is not None:
+            errors.extend(error.diagnostics)
+        else:
+            assert result is not None
+            outputs[key] = (result, units[key])
+    if errors:
+        raise LanternError(errors)
+    files: dict[str, bytes] = {}
+    for (tname, pname), (out, _) in outputs.items():
+        for stage in ("vert", "frag"):
+            paths = mf.stage_files(effect.name, tname, pname, stage)
+            files[paths["hlsl"]] = out.hlsl[stage].encode()
+            files[paths["spv"]] = out.spirv[stage]
+            for dialect, text in out.glsl.items():
+                files[paths[dialect]] = text[stage].encode()
+    return mf.effect_entry(effect, digest, outputs, files), files
+
+
+def _capture(fn: Any) -> Any:
+    def run(arg: Any) -> tuple[Any, LanternError | None]:
+        try:
+            return fn(arg), None
+        except LanternError as exc:
+            return None, exc
+
+    return run
+
+
+def plan(source: Path, output: Path, jobs: int | None = None) -> Plan:
+    """What the output folder should contain.  Compiles only effects whose hash changed."""
+    jobs = jobs or os.cpu_count() or 1
+    result = Plan()
+    paths = effect_files(source)
+    stems = [p.stem for p in paths]
+    for path in paths:
+        if stems.count(path.stem) > 1:
+            raise LanternError.at(
+                Coord(display_path(path), 1, 1),
+                f"two effects are named {path.stem}; their outputs would collide",
+                "FX3009",
+            )
+    if not paths:
+        return result
+    old = _read_manifest(output).get("effects")
+    old_effects: dict[str, Any] = old if isinstance(old, dict) else {}
+    versions = tools.versions()
+    fingerprint = _fingerprint()
+    entries: dict[str, Any] = {}
+    todo: list[Path] = []
+    for path in paths:
+        entry = old_effects.get(path.stem)
+        fresh = _fresh_files(entry, path, source, output, fingerprint, versions)
+        if fresh is None:
+            todo.append(path)
+        else:
+            entries[path.stem] = entry
+            result.expected.update(fresh)
+    with ThreadPoolExecutor(max_workers=max(1, min(jobs, len(todo) or 1))) as pool:
+        compile_one = _capture(lambda p: _compile_effect(p, source, fingerprint, versions, jobs))
+        results = list(pool.map(compile_one, todo))
+    for path, (res, error) in zip(todo, results, strict=True):
+        result.compiled.append(path.stem)
+        if error is not None:
+            result.diagnostics.extend(error.diagnostics)
+            continue
+        entries[path.stem], files = res
+        result.expected.update(files)
+    if not result.diagnostics:
+        doc = mf.manifest(__version__, versions, entries)
+        result.expected[MANIFEST] = mf.dumps(doc).encode()
+    return result
+
+
+def _fresh_files(
+    entry: Any, path: Path, source: Path, output: Path, fingerprint: str, versions: dict[str, str]
+) -> dict[str, bytes] | None:  # noqa: E501
+    """The recorded outputs of an effect whose inputs are unchanged, or None if it must compile."""
+    if not isinstance(entry, dict) or entry.get("source") != path.name:
+        return None
+    includes = entry.get("includes")
+    if not isinstance(includes, list):
+        return None
+    if input_hash(source, [path.name, *includes], fingerprint, versions) != entry.get("input_hash"):
+        return None
+    files: dict[str, bytes] = {}
+    for _, rel in _entry_files(entry):
+        try:
+            data = (output / rel).read_bytes()
+        except OSError:
+            return None  # recorded but gone
+        files[rel] = data
+    # The content must be what the manifest recorded, or it was edited by hand.
+    for kind_rel in _entry_hashes(entry):
+        rel, digest = kind_rel
+        if mf.sha256(files[rel]) != digest:
+            return None
+    return files
+
+
+def _entry_hashes(entry: dict[str, Any]) -> Iterator[tuple[str, str]]:
+    for t in entry.get("techniques", []):
+        for p in t.get("passes", []):
+            for stage in p.get("stages", {}).values():
+                for f in stage.get("files", {}).values():
+                    yield f["path"], f["sha256"]
+
+
+def _entry_files(entry: dict[str, Any]) -> Iterator[tuple[str, str]]:
+    for t in entry.get("techniques", []):
+        for p in t.get("passes", []):
+            for stage in p.get("stages", {}).values():
+                for kind, f in stage.get("files", {}).items():
+                    yield kind, f["path"]
+
+
+def existing_files(output: Path) -> dict[str, Path]:
+    if not output.is_dir():
+        return {}
+    out = {}
+    for f in output.rglob("*"):
+        if f.is_file() and not any(part.startswith(".") for part in f.relative_to(output).parts):
+            if f.suffix in OWNED_SUFFIXES:
+                out[f.relative_to(output).as_posix()] = f
+    return out
+
+
+def compare(p: Plan, output: Path) -> Difference:
+    disk = existing_files(output)
+    stale, missing = [], []
+    for rel, data in sorted(p.expected.items()):
+        f = disk.get(rel)
+        if f is None:
+            missing.append(rel)
+        elif f.read_bytes() != data:
+            stale.append(rel)
+    extra = sorted(set(disk) - set(p.expected))
+    return Difference(stale, missing, extra)
+
+
+@contextmanager
+def build_lock(output: Path) -> Iterator[None]:
+    key = hashlib.sha256(str(output.resolve()).encode()).hexdigest()[:16]
+    path = Path(tempfile.gettempdir()) / f"lantern-build-{key}.lock"
+    with open(path, "w") as fh:
+        fcntl.flock(fh, fcntl.LOCK_EX)
+        try:
+            yield
+        finally:
+            fcntl.flock(fh, fcntl.LOCK_UN)
+
+
+def write_atomic(path: Path, data: bytes) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    try:
+        with os.fdopen(fd, "wb") as fh:
+            fh.write(data)
+        os.chmod(tmp, 0o644)
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
+def apply(p: Plan, output: Path, diff: Difference) -> list[str]:
+    """Write the plan; returns the files written or removed."""
+    changed = []
+    for rel in [*diff.missing, *diff.stale]:
+        if rel == MANIFEST:
+            continue
+        write_atomic(output / rel, p.expected[rel])
+        changed.append(rel)
+    for rel in diff.extra:
+        (output / rel).unlink(missing_ok=True)
+        changed.append(rel)
+    if MANIFEST in diff.missing or MANIFEST in diff.stale:
+        write_atomic(output / MANIFEST, p.expected[MANIFEST])
+        changed.append(MANIFEST)
+    for folder in sorted((d for d in output.rglob("*") if d.is_dir()), key=lambda d: -len(d.parts)):
+        if not any(folder.iterdir()):
+            folder.rmdir()
+    return changed
+
+
+def build(source: Path, output: Path, jobs: int | None = None) -> tuple[Plan, list[str]]:
+    with build_lock(output):
+        p = plan(source, output, jobs)
+        if p.diagnostics:
+            return p, []
+        diff = compare(p, output)
+        return p, apply(p, output, diff) if diff else []
+
+
+def check(source: Path, output: Path, jobs: int | None = None) -> tuple[Plan, Difference]:
+    p = plan(source, output, jobs)
+    if p.diagnostics:
+        return p, Difference([], [], [])
+    return p, compare(p, output)
+
+
+def build_one(path: Path, output: Path, jobs: int | None = None) -> tuple[Plan, list[str]]:
+    """``lantern compile``: one effect, its folder as the source root, into ``output``."""
+    source = path.parent
+    with build_lock(output):
+        result = Plan()
+        versions = tools.versions()
+        try:
+            entry, files = _compile_effect(path, source, _fingerprint(), versions, jobs or os.cpu_count() or 1)
+        except LanternError as exc:
+            result.diagnostics.extend(exc.diagnostics)
+            return result, []
+        result.expected.update(files)
+        result.expected[MANIFEST] = mf.dumps(mf.manifest(__version__, versions, {path.stem: entry})).encode()
+        diff = compare(result, output)
+        # Only this effect's files are ours to remove in a folder chosen by the user.
+        diff.extra = [r for r in diff.extra if r.startswith(path.stem + "/")]
+        return result, apply(result, output, diff) if diff else []

@@ -1,0 +1,197 @@
+"""The manifest: ``generated/manifest.json``.
+
+Schema (version 1)::
+
+    {
+      "schema": 1,
+      "toolchain": {"name": "lantern", "version": str},
+      "tools": {"glslangValidator": str, "spirv-val": str, "spirv-cross": str},
+      "conventions": {...},                       # compile.conventions.CONVENTIONS
+      "dialects": {id: {"label": str, "spirv_cross": [flags]}},
+      "effects": {
+        name: {
+          "source": path under the source root, "includes": [paths], "input_hash": sha256,
+          "uniform_block": {"name": "Globals", "instance": "globals", "set": 0,
+                            "binding": 0, "size": bytes, "legacy_array": "Globals[N]"},
+          "uniforms": [{"name", "type", "array", "semantic", "register", "offset",
+                        "size", "matrix_layout", "default", "annotations"}],
+          "textures": [{"name", "type", "annotations"}],
+          "samplers": [{"name", "type", "register", "binding", "texture", "states"}],
+          "techniques": [{"name", "annotations", "passes": [{
+              "name", "annotations", "render_states": [[state, value]],
+              "vertex_inputs": [{"semantic", "location", "name", "type"}],
+              "varyings": [{"semantic", "location", "name", "type"}],
+              "outputs": [{"semantic", "location", "name"}],
+              "stages": {"vert"|"frag": {"profile", "entry", "compile_args",
+                          "files": {"hlsl"|"spv"|dialect: {"path", "sha256"}}}}}]}]
+        }
+      }
+    }
+
+``offset`` is the SPIR-V Offset of the member in the uniform block (std140,
+as glslang lays out a cbuffer without ``--hlsl-offsets``) and is the only
+offset an engine may use.  Paths are relative to the output folder, '/'
+separated.  Keys are written sorted; lists keep declaration order.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+from typing import Any
+
+from toolchain.compile.conventions import CONVENTIONS
+from toolchain.compile.pipeline import DIALECTS, PassOutput
+from toolchain.compile.spirv import BLOCK_INSTANCE_NAME, Member
+from toolchain.frontend.effect import Effect
+from toolchain.frontend.parser import TEXTURE_TYPES
+from toolchain.frontend import ast
+from toolchain.frontend.effect import annotation_values, render_value
+from toolchain.translate.semantics import components
+from toolchain.translate.unit import Unit
+
+SCHEMA = 1
+_MATRIX = __import__("re").compile(r"^[a-z0-9]+?([1-4])x([1-4])$")
+
+
+def sha256(data: bytes) -> str:
+    return hashlib.sha256(data).hexdigest()
+
+
+def dumps(data: Any) -> str:
+    return json.dumps(data, indent=2, sort_keys=True, ensure_ascii=False) + "\n"
+
+
+def stage_files(effect: str, technique: str, pass_: str, stage: str) -> dict[str, str]:
+    """Output file of each artefact of a stage, relative to the output folder."""
+    base = f"{effect}/{technique}/{pass_}/{stage}"
+    files = {"hlsl": f"{base}.hlsl", "spv": f"{base}.spv"}
+    files.update({d: f"{base}.{d}.glsl" for d in DIALECTS})
+    return files
+
+
+def _element_size(type_name: str, row_major: bool) -> int:
+    m = _MATRIX.match(type_name)
+    if m:
+        rows, cols = int(m.group(1)), int(m.group(2))
+        vectors, width = (rows, cols) if row_major else (cols, rows)
+        return (vectors - 1) * 16 + width * 4
+    return 4 * (components(type_name) or 1)
+
+
+def _uniform_size(type_name: str, array: list[int], row_major: bool) -> int:
+    size = _element_size(type_name, row_major)
+    if not array:
+        return size
+    count = 1
+    for n in array:
+        count *= n
+    stride = (size + 15) // 16 * 16
+    return stride * count
+
+
+def effect_entry(
+    effect: Effect,
+    input_hash: str,
+    passes: dict[tuple[str, str], tuple[PassOutput, dict[str, Unit]]],
+    files: dict[str, bytes],
+) -> dict[str, Any]:  # noqa: E501
+    # The block is the same in every stage that keeps it (one cbuffer, std140),
+    # but a stage that reads no parameter drops it: take each member's offset
+    # from the first stage that has it.
+    offsets: dict[str, Member] = {}
+    for out, _ in passes.values():
+        for stage in ("vert", "frag"):
+            for m in out.reflection[stage].block_members:
+                offsets.setdefault(m.name, m)
+    uniforms = []
+    block_size = 0
+    for u in effect.uniforms:
+        member = offsets.get(u.name)
+        row_major = "row_major" in u.modifiers
+        size = _uniform_size(u.type, u.array, row_major)
+        offset = member.offset if member else None
+        if offset is not None:
+            block_size = max(block_size, offset + size)
+        uniforms.append({
+            "name": u.name, "type": u.type, "array": u.array, "semantic": u.semantic,
+            "register": u.register, "offset": offset, "size": size,
+            "matrix_layout": ("row_major" if row_major else "column_major") if _MATRIX.match(u.type) else None,
+            "default": u.default, "annotations": u.annotations,
+        })
+    block_size = (block_size + 15) // 16 * 16
+    textures = [
+        {"name": d.name, "type": d.type.name, "annotations": annotation_values(d.annotations)}
+        for d in effect.tree.decls
+        if isinstance(d, ast.Variable) and d.type.name in TEXTURE_TYPES
+    ]
+    samplers = [
+        {"name": s.name, "type": s.type, "register": f"s{s.register}", "binding": 1 + s.register,
+         "texture": s.texture, "states": s.states}
+        for s in effect.samplers
+    ]
+    techniques = []
+    for t in effect.techniques:
+        tpasses = []
+        for p in t.passes:
+            out, units = passes[(t.name, p.name)]
+            vparams = units["vert"].params
+            fparams = units["frag"].params
+            stages = {}
+            for stage, st in p.stages.items():
+                paths = stage_files(effect.name, t.name, p.name, stage)
+                stages[stage] = {
+                    "profile": st.profile,
+                    "entry": st.entry.name,
+                    "compile_args": [render_value(a) for a in st.args],
+                    "files": {k: {"path": v, "sha256": sha256(files[v])} for k, v in paths.items()},
+                }
+            tpasses.append({
+                "name": p.name,
+                "annotations": p.annotations,
+                "render_states": [list(s) for s in p.render_states],
+                "vertex_inputs": [
+                    {"semantic": w.semantic, "location": w.location, "name": w.name, "type": w.type}
+                    for w in vparams if w.direction == "in"
+                ],
+                "varyings": [
+                    {"semantic": w.semantic, "location": w.location, "name": w.name, "type": w.type}
+                    for w in vparams if w.direction == "out" and w.location is not None
+                ],
+                "outputs": [
+                    {"semantic": w.semantic, "location": w.location, "name": w.name}
+                    for w in fparams if w.direction == "out"
+                ],
+                "stages": stages,
+            })
+        techniques.append({"name": t.name, "annotations": t.annotations, "passes": tpasses})
+    return {
+        "source": effect.pp.files[0].name,
+        "includes": [f.name for f in effect.pp.files[1:]],
+        "input_hash": input_hash,
+        "uniform_block": {
+            "name": "Globals",
+            "instance": BLOCK_INSTANCE_NAME,
+            "set": 0,
+            "binding": 0,
+            "size": block_size,
+            "legacy_array": f"Globals[{block_size // 16}]",
+        },
+        "uniforms": uniforms,
+        "textures": textures,
+        "samplers": samplers,
+        "techniques": techniques,
+    }
+
+
+def manifest(
+    version: str, tool_versions: dict[str, str], effects: dict[str, Any]
+) -> dict[str, Any]:
+    return {
+        "schema": SCHEMA,
+        "toolchain": {"name": "lantern", "version": version},
+        "tools": tool_versions,
+        "conventions": CONVENTIONS,
+        "dialects": {d: {"label": v[0], "spirv_cross": v[1]} for d, v in DIALECTS.items()},
+        "effects": {k: effects[k] for k in sorted(effects)},
+    }
