@@ -33,9 +33,9 @@ def _scene(tmp_path: Path, text: str) -> Path:
 
 BAD_SCENES = [
     ("unknown effect", GOOD.replace('effect = "lamp.fx"', 'effect = "nope.fx"'),
-     r"bad\.toml:\d+:1: error: effect: unknown effect 'nope\.fx' \(built effects: lamp\.fx"),
+     r"bad\.toml:\d+:1: error: effect: unknown effect 'nope\.fx' \(built effects: [^)]*\blamp\.fx\b"),
     ("unknown technique", GOOD.replace('technique = "Lamp"', 'technique = "Bloom"'),
-     r"bad\.toml:\d+:1: error: technique: lamp\.fx has no technique 'Bloom' \(it has Lamp\)"),
+     r"bad\.toml:\d+:1: error: technique: lamp\.fx has no technique 'Bloom' \(it has Lamp, LampSceneLight\)"),
     ("unknown uniform", GOOD.replace("lightPower = 2.0", "lightPowr = 2.0"),
      r"error: uniforms\.lightPowr: lamp\.fx has no parameter lightPowr"),
     ("wrong type", GOOD.replace("lightPower = 2.0", 'lightPower = "strong"'),

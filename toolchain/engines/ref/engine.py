@@ -3,10 +3,32 @@
 # (Vulkan rasterisation rules) and sampling.py (Vulkan texel filtering).
 """The ``ref`` engine: a float64 NumPy model of a conformant GPU.
 
-It never touches a driver.  ``render`` runs the draw's reference model
-(``DrawCall.reference``, see ``models.py``) on the float64 vertex streams and
-the uniforms by HLSL name, rasterises, shades every covered pixel once and
-returns the unclamped float64 colour with the coverage and primitive masks.
+It never touches a driver.  ``render(draw)`` is ``render_passes(single_pass(draw))``.
+Per pass, every DrawCall runs its own reference model (``DrawCall.reference``,
+see ``models.py``) on the float64 vertex streams and its uniforms by HLSL name
+and is rasterised on its own (``raster.rasterize``: the per-pixel winner of
+that draw and its depth).  The draws are then composited in order against the
+pass's depth buffer (cleared to 1.0): a draw takes a pixel only where its depth
+is LESS than what the earlier draws left there.  That is exactly the shared
+depth buffer of a GPU: a sequential LESS test keeps the first fragment with the
+smallest depth, and so does "the first of this draw's minima, if it beats the
+earlier draws' minimum".  Each draw's model then shades only the pixels it
+finally owns (deferred; the same picture since nothing blends).
+
+``primitive`` numbers the triangles of the pass's draws consecutively (draw k's
+triangle t is t plus the triangle count of draws 0..k-1), -1 for background;
+``coverage`` is where any draw won.
+
+A pass whose target is a render texture is stored as a GPU stores it: RGBA8
+UNORM (``sampling.unorm8``), an (H, W, 4) uint8 image with row 0 = the top of
+the picture (clip y = +1), which is v = 0 when a later pass samples it through
+a ``Texture`` whose ``render_target`` names it (its ``rgba`` is ignored, its
+filter/address states apply).  A pass reads the latest EARLIER image of a name,
+so it may re-target a name it samples (ping-pong).  The "frame" pass (the last,
+and only it) returns the unclamped float64 colour.  A malformed job (no passes,
+a last pass that is not "frame", a second "frame", an unknown or not-yet-made
+render target, a bad size) is a ValueError before anything is drawn.
+
 The uniform block, SPIR-V and GLSL of the DrawCall are ignored.
 """
 
@@ -19,11 +41,15 @@ from typing import Any
 import numpy as np
 import numpy.typing as npt
 
-from toolchain.engines.base import DrawCall, EngineInfo, Frame, Texture
+from toolchain.engines.base import DrawCall, EngineInfo, Frame, RenderPass, Texture, single_pass
 from toolchain.engines.ref import raster, sampling
-from toolchain.engines.ref.models import get_model
+from toolchain.engines.ref.models import ReferenceModel, get_model
 
 FloatArray = npt.NDArray[np.float64]
+ByteArray = npt.NDArray[np.uint8]
+IntArray = npt.NDArray[np.intp]
+
+FRAME = "frame"  # the RenderPass.target whose image render_passes() returns
 
 FILL_RULE = (
     "edge functions on window positions snapped to 1/256 px, pixel centres at +0.5; "
@@ -57,52 +83,164 @@ class RefEngine:
                 "depth": "z_ndc = z/w in [0,1], screen-linear, LESS, cleared to 1.0",
                 "clipping": "near z>=0 and far z<=w in clip space; sides by viewport scissor",
                 "interpolation": "perspective-correct (barycentrics / w, renormalised)",
+                "render_targets": RENDER_TARGETS,
                 "subpixel_bits": str(self.subpixel_bits),
             },
         )
 
     def render(self, draw: DrawCall) -> Frame:
-        model = get_model(draw.reference)
-        inputs = {k: np.asarray(v, dtype=np.float64) for k, v in draw.vertices.items()}
-        uniforms = dict(draw.uniforms)
-        clip, varyings = model.vertex(inputs, uniforms)
-        result = raster.rasterize(
-            clip,
-            varyings,
-            draw.indices,
-            draw.width,
-            draw.height,
-            subpixel_bits=self.subpixel_bits,
-        )
+        """The one-pass job: ``render_passes(single_pass(draw))``."""
+        return self.render_passes(single_pass(draw))
 
-        rgba = np.empty((draw.height, draw.width, 4), dtype=np.float64)
-        rgba[:] = np.asarray(draw.clear_color, dtype=np.float64)
-        if result.rows.size:
-            # The model's own sampler states (its port of the effect's
-            # sampler_state) win over the draw's, which come from the manifest:
-            # a mistranslated filter or address mode must not reach the reference.
-            own: Mapping[str, Mapping[str, str]] = getattr(model, "samplers", {})
-            textures = [replace(t, **own[t.sampler]) if t.sampler in own else t for t in draw.textures]
-            sampler = _Samplers(textures)
-            color = np.asarray(model.pixel(result.varyings, uniforms, sampler), dtype=np.float64)
-            if color.shape != (result.rows.size, 4):
+    def render_passes(self, passes: list[RenderPass]) -> Frame:
+        """Run a multi-pass job (see the module comment); returns the "frame" pass."""
+        check_passes(passes)
+        # name -> (stored uint8 image, its UNORM8 decode for the samplers)
+        targets: dict[str, tuple[ByteArray, FloatArray]] = {}
+        for rp in passes:
+            rgba, owner, primitive = self._run_pass(rp, targets)
+            if rp.target == FRAME:
+                return Frame(rgba=rgba, coverage=owner >= 0, primitive=primitive)
+            image = sampling.unorm8(rgba)
+            targets[rp.target] = (image, image.astype(np.float64) / 255.0)
+        raise AssertionError("unreachable: check_passes() demands a last 'frame' pass")
+
+    def _run_pass(
+        self, rp: RenderPass, targets: Mapping[str, tuple[ByteArray, FloatArray]]
+    ) -> tuple[FloatArray, npt.NDArray[np.intp], npt.NDArray[np.int32]]:
+        """One pass: colour (H, W, 4) float64, owning draw (H, W) (-1 background)
+        and primitive (H, W), numbered across the pass's draws."""
+        width, height = int(rp.width), int(rp.height)
+        n_pixels = width * height
+        depth = np.ones(n_pixels, dtype=np.float64)
+        owner = np.full(n_pixels, -1, dtype=np.intp)
+        primitive = np.full(n_pixels, -1, dtype=np.int32)
+
+        # Per draw: model, uniforms, its winners' varyings and their pixels (row-major).
+        drawn: list[tuple[ReferenceModel, dict[str, Any], dict[str, FloatArray], IntArray]] = []
+        first_triangle = 0
+        for d, draw in enumerate(rp.draws):
+            model = get_model(draw.reference)
+            inputs = {k: np.asarray(v, dtype=np.float64) for k, v in draw.vertices.items()}
+            uniforms = dict(draw.uniforms)
+            clip, varyings = model.vertex(inputs, uniforms)
+            result = raster.rasterize(
+                clip, varyings, draw.indices, width, height, subpixel_bits=self.subpixel_bits
+            )
+            flat = result.rows * width + result.cols
+            # The draw's own winners, against what the earlier draws left (LESS).
+            z = result.depth.reshape(-1)
+            # (The first draw meets a cleared buffer its fragments already beat.)
+            wins = flat if d == 0 else flat[z[flat] < depth[flat]]
+            depth[wins] = z[wins]
+            owner[wins] = d
+            primitive[wins] = result.primitive.reshape(-1)[wins] + first_triangle
+            first_triangle += np.asarray(draw.indices).reshape(-1, 3).shape[0]
+            drawn.append((model, uniforms, result.varyings, flat))
+
+        rgba = np.empty((height, width, 4), dtype=np.float64)
+        rgba[:] = np.asarray(rp.clear_color, dtype=np.float64)
+        out = rgba.reshape(-1, 4)
+        for d, (model, uniforms, fragments, flat) in enumerate(drawn):
+            keep = owner[flat] == d
+            n_kept = int(np.count_nonzero(keep))
+            if n_kept == 0:
+                continue
+            if n_kept < flat.size:  # overdrawn by a later draw: shade the rest only
+                fragments = {k: v[keep] for k, v in fragments.items()}
+            sampler = _Samplers(_textures(model, rp.draws[d], targets), targets)
+            color = np.asarray(model.pixel(fragments, uniforms, sampler), dtype=np.float64)
+            if color.shape != (n_kept, 4):
                 raise ValueError(
-                    f"model {draw.reference!r} pixel() returned {color.shape}, "
-                    f"expected ({result.rows.size}, 4)"
+                    f"model {rp.draws[d].reference!r} pixel() returned {color.shape}, "
+                    f"expected ({n_kept}, 4)"
                 )
-            rgba.reshape(-1, 4)[result.rows * draw.width + result.cols] = color
-        return Frame(rgba=rgba, coverage=result.coverage, primitive=result.primitive)
+            out[flat[keep]] = color
+        return rgba, owner.reshape(height, width), primitive.reshape(height, width)
 
     def close(self) -> None:
         pass
 
 
-class _Samplers:
-    """``tex2D`` for the models: sampler name -> the draw's texture, decoded once."""
+RENDER_TARGETS = (
+    "RGBA8 UNORM, round(clamp(c,0,1)*255) with numpy round-half-even, NaN -> 0; "
+    "row 0 = top = v 0; one depth buffer per pass shared by its draws (LESS)"
+)
 
-    def __init__(self, textures: list[Texture]) -> None:
+
+def check_passes(passes: list[RenderPass]) -> None:
+    """Reject a malformed job with a ValueError (the vk engine's rules)."""
+    if not passes:
+        raise ValueError("render_passes: no passes (the last one must target 'frame')")
+    last = passes[-1].target
+    if last != FRAME:
+        raise ValueError(f"render_passes: the last pass must target 'frame', not {last!r}")
+    early = [i for i, rp in enumerate(passes[:-1]) if rp.target == FRAME]
+    if early:
+        raise ValueError(
+            f"render_passes: only the last pass may target 'frame' (pass {early[0]} does too)"
+        )
+    made: set[str] = set()
+    for i, rp in enumerate(passes):
+        where = f"render_passes: pass {i} (target {rp.target!r})"
+        if not isinstance(rp.target, str) or not rp.target:
+            raise ValueError(f"{where}: the target must be 'frame' or a render-texture name")
+        if int(rp.width) <= 0 or int(rp.height) <= 0:
+            raise ValueError(f"{where}: bad size {rp.width}x{rp.height}")
+        for d, draw in enumerate(rp.draws):
+            for tex in draw.textures:
+                name = tex.render_target
+                if name is None or name in made:
+                    continue
+                later = [j for j, p in enumerate(passes) if p.target == name and j >= i]
+                why = (
+                    f"it is first made by pass {later[0]}, not an earlier one"
+                    if later
+                    else "no pass makes it"
+                )
+                have = ", ".join(repr(n) for n in sorted(made)) or "none"
+                raise ValueError(
+                    f"{where}, draw {d}: texture {tex.sampler!r} samples unknown render "
+                    f"target {name!r}: {why} (render targets made so far: {have})"
+                )
+        if rp.target != FRAME:
+            made.add(rp.target)
+
+
+def _textures(
+    model: ReferenceModel,
+    draw: DrawCall,
+    targets: Mapping[str, tuple[ByteArray, FloatArray]],
+) -> list[Texture]:
+    """The draw's textures as sampled: render targets bound to their stored
+    image, and the model's own sampler states (its port of the effect's
+    sampler_state) over the draw's, which come from the manifest: a
+    mistranslated filter or address mode must not reach the reference."""
+    own: Mapping[str, Mapping[str, Any]] = getattr(model, "samplers", {})
+    out = []
+    for t in draw.textures:
+        if t.render_target is not None:
+            t = replace(t, rgba=targets[t.render_target][0])
+        if t.sampler in own:
+            t = replace(t, **own[t.sampler])
+        out.append(t)
+    return out
+
+
+class _Samplers:
+    """``tex2D`` for the models: sampler name -> the draw's texture, decoded once
+    (render targets were decoded once per job, when stored)."""
+
+    def __init__(
+        self,
+        textures: list[Texture],
+        targets: Mapping[str, tuple[ByteArray, FloatArray]] | None = None,
+    ) -> None:
         self._textures = {t.sampler: t for t in textures}
         self._decoded: dict[str, FloatArray] = {}
+        for t in textures:
+            if t.render_target is not None and targets and t.render_target in targets:
+                self._decoded[t.sampler] = targets[t.render_target][1]
 
     def __call__(self, name: str, uv: FloatArray) -> FloatArray:
         try:

@@ -18,7 +18,8 @@ computed (as the Vulkan spec does, not to ``u`` itself):
   ``mirror(n) = n if n >= 0 else -(1+n)``
 * ``border`` (CLAMP_TO_BORDER): texels outside ``[0, W)`` read the border colour.
 
-Texels are UNORM8: ``c/255`` exactly.  Row 0 of ``Texture.rgba`` is ``v = 0``.
+Texels are UNORM8: ``c/255`` exactly (``unorm8`` is the store the other way,
+for render targets).  Row 0 of ``Texture.rgba`` is ``v = 0``.
 The weights are exact float64, whereas hardware quantises them
 (``subTexelPrecisionBits``, 8 on llvmpipe/lavapipe): expect differences of up
 to about 1/512 of the texel contrast there.  Non-finite coordinates have no
@@ -53,6 +54,20 @@ def texels(texture: Texture) -> FloatArray:
             f"got {rgba.shape} {rgba.dtype}"
         )
     return rgba.astype(np.float64) / 255.0
+
+
+def unorm8(color: npt.ArrayLike) -> npt.NDArray[np.uint8]:
+    """Store float colours in an RGBA8 UNORM image, as a GPU writes a render target.
+
+    ``round(clamp(c, 0, 1) * 255)``; NaN is stored as 0 (D3D10's float -> UNORM
+    rule; +-inf clamp to 1 and 0).  ``np.rint`` rounds a tie (``c*255`` exactly
+    ``k + 0.5``) half to even where a GPU rounds to nearest (half up, or within
+    its 0.6 ULP conversion tolerance): either result is within 0.5 LSB of the
+    exact value, so they differ by at most 1 only on exact ties.  The inverse
+    is ``texels`` (``c/255``), which round-trips every stored value exactly.
+    """
+    c = np.nan_to_num(np.asarray(color, dtype=np.float64), nan=0.0)
+    return np.rint(np.clip(c, 0.0, 1.0) * 255.0).astype(np.uint8)
 
 
 def address(index: IntArray, size: int, mode: str) -> tuple[IntArray, BoolArray | None]:
