@@ -19,6 +19,7 @@ from toolchain.engines import osmesa
 from toolchain.engines.base import (
     DrawCall,
     EngineUnavailable,
+    RenderPass,
     Texture,
     VertexAttribute,
 )
@@ -406,6 +407,14 @@ def test_osmesa_and_egl_identical() -> None:
             for dialect in DIALECTS:
                 for draw in (_rich_scene(dialect), _addressing_draw_border(dialect)):
                     np.testing.assert_array_equal(osm.render(draw).rgba, egl.render(draw).rgba)
+                job = two_pass_job(dialect, RT_W // 2, RT_H // 2)
+                job[1].draws[0].textures[0] = rt_texture(filter="linear")
+                np.testing.assert_array_equal(
+                    osm.render_passes(job).rgba, egl.render_passes(job).rgba
+                )
+                np.testing.assert_array_equal(
+                    egl.render_passes(two_pass_job(dialect)).rgba, top_left_picture()
+                )
         finally:
             egl.close()
     finally:
@@ -534,3 +543,344 @@ def test_missing_dialect(engine: GLEngine) -> None:
     draw.glsl = {"120": GLSL["120"]}
     with pytest.raises(ValueError, match="330"):
         engine.render(draw)
+
+
+# -- (8) multi-pass jobs: render to texture -------------------------------------------
+
+SOLID = (200, 40, 10, 255)
+RT_CLEAR = (0.2, 0.4, 0.6, 1.0)  # UNORM exactly (51, 102, 153, 255)
+RT_W, RT_H = 16, 12  # not square, so a transposed or mis-sized target shows
+
+
+def in_pass(draw: DrawCall) -> DrawCall:
+    """A DrawCall whose own size and clear colour are nonsense: passes ignore them."""
+    draw.width, draw.height, draw.clear_color = 3, 5, (1.0, 0.0, 1.0, 1.0)
+    return draw
+
+
+def rt_texture(
+    name: str = "rt", filter: str = "point", address: str = "clamp", binding: int = 1
+) -> Texture:
+    """Samples the render texture ``name``; its rgba is ignored (deliberately 1x1)."""
+    return Texture(
+        sampler="smp0",
+        binding=binding,
+        rgba=np.zeros((1, 1, 4), np.uint8),
+        min_filter=filter,
+        mag_filter=filter,
+        address_u=address,
+        address_v=address,
+        render_target=name,
+    )
+
+
+def top_left_triangle(dialect: str) -> DrawCall:
+    """A solid triangle over clip x < 0, y > 0, with its right angle at (-1, +1)."""
+    return in_pass(
+        scene(
+            [],
+            texture([[SOLID]]),
+            RT_W,
+            RT_H,
+            dialect,
+            positions=[[-1, 1, 0.5], [0, 1, 0.5], [-1, 0, 0.5]],
+            uvs=[[0, 0]] * 3,
+            triangles=[[0, 1, 2]],
+        )
+    )
+
+
+def top_left_picture(width: int = RT_W, height: int = RT_H) -> npt.NDArray[np.int64]:
+    """What top_left_triangle draws on RT_CLEAR, row 0 = top.  Its slanted edge,
+    y = x + 1, passes through no pixel centre at 16x12, so coverage is unambiguous."""
+    x = pixel_centres(width, -1.0, 1.0)[None, :]
+    y = pixel_centres(height, 1.0, -1.0)[:, None]
+    inside = y > x + 1.0
+    return np.where(inside[..., None], np.array(SOLID), unorm(RT_CLEAR)[None, None, :])
+
+
+def blit(tex: Texture, dialect: str) -> DrawCall:
+    """A full-screen quad, uv (0, 0) at clip (-1, +1) and (1, 1) at (1, -1)."""
+    return in_pass(scene([quad(-1, -1, 1, 1, 0.5)], tex, RT_W, RT_H, dialect))
+
+
+def two_pass_job(dialect: str, width: int = RT_W, height: int = RT_H) -> list[RenderPass]:
+    return [
+        RenderPass("rt", RT_W, RT_H, RT_CLEAR, [top_left_triangle(dialect)]),
+        RenderPass("frame", width, height, (0.0, 0.0, 0.0, 0.0), [blit(rt_texture(), dialect)]),
+    ]
+
+
+@pytest.fixture(scope="module")
+def flipped_engine(engine: GLEngine) -> Iterator[GLEngine]:
+    """The deliberately wrong engine: render textures drawn without clip control."""
+    eng = GLEngine(engine.open().details["context"], render_target_origin="lower_left")
+    eng.open()
+    yield eng
+    eng.close()
+
+
+@pytest.mark.parametrize("dialect", DIALECTS)
+def test_render_texture_round_trip_exact(engine: GLEngine, dialect: str) -> None:
+    expected = top_left_picture()
+    assert expected[0, 0].tolist() == list(SOLID) and expected[-1, -1].tolist() != list(SOLID)
+    # Pass 1 drawn straight into the frame is the picture...
+    direct = engine.render_passes(
+        [RenderPass("frame", RT_W, RT_H, RT_CLEAR, [top_left_triangle(dialect)])]
+    ).rgba
+    np.testing.assert_array_equal(direct, expected)
+    # ...and through a render texture, point-sampled at texel centres, it is unchanged.
+    got = engine.render_passes(two_pass_job(dialect)).rgba
+    assert got.dtype == np.uint8 and got.shape == (RT_H, RT_W, 4)
+    np.testing.assert_array_equal(got, expected)
+
+
+@pytest.mark.parametrize("dialect", DIALECTS)
+def test_lower_left_origin_flips_render_textures(
+    flipped_engine: GLEngine, engine: GLEngine, dialect: str
+) -> None:
+    assert flipped_engine.open().details["render_target_origin"] == "lower_left"
+    assert engine.open().details["render_target_origin"] == "upper_left"
+    expected = top_left_picture()
+    got = flipped_engine.render_passes(two_pass_job(dialect)).rgba
+    np.testing.assert_array_equal(got, expected[::-1])
+    assert not np.array_equal(got, expected)  # so an orientation check can fail
+    # Only render textures are wrong: the frame pass itself is still upright.
+    direct = flipped_engine.render_passes(
+        [RenderPass("frame", RT_W, RT_H, RT_CLEAR, [top_left_triangle(dialect)])]
+    ).rgba
+    np.testing.assert_array_equal(direct, expected)
+
+
+@pytest.mark.parametrize("dialect", DIALECTS)
+def test_render_texture_chain(engine: GLEngine, flipped_engine: GLEngine, dialect: str) -> None:
+    # rt -> rt2 -> frame: two hops through render textures.
+    job = [
+        RenderPass("rt", RT_W, RT_H, RT_CLEAR, [top_left_triangle(dialect)]),
+        RenderPass("rt2", RT_W, RT_H, (0.0, 0.0, 0.0, 0.0), [blit(rt_texture("rt"), dialect)]),
+        RenderPass("frame", RT_W, RT_H, (0.0, 0.0, 0.0, 0.0), [blit(rt_texture("rt2"), dialect)]),
+    ]
+    expected = top_left_picture()
+    np.testing.assert_array_equal(engine.render_passes(job).rgba, expected)
+    # Beware: with the flip bug, an even number of hops cancels out.
+    np.testing.assert_array_equal(flipped_engine.render_passes(job).rgba, expected)
+
+
+@pytest.mark.parametrize("dialect", DIALECTS)
+@pytest.mark.parametrize("target", ["frame", "rt"])
+@pytest.mark.parametrize("near_first", [True, False])
+def test_depth_shared_across_draws(
+    engine: GLEngine, dialect: str, target: str, near_first: bool
+) -> None:
+    # Two DrawCalls, one pass: near (z .2, red) over x in [-1, .5], far (z .6,
+    # green) over [-.5, 1].  The nearer wins whichever is drawn first.
+    near = in_pass(
+        scene(
+            [quad(-1, -1, 0.5, 1, 0.2, (0.25, 0.5), (0.25, 0.5))], texture(RED_GREEN), 8, 2, dialect
+        )
+    )
+    far = in_pass(
+        scene(
+            [quad(-0.5, -1, 1, 1, 0.6, (0.75, 0.5), (0.75, 0.5))], texture(RED_GREEN), 8, 2, dialect
+        )
+    )
+    draws = [near, far] if near_first else [far, near]
+    clear = (0.0, 0.0, 0.0, 0.0)
+    if target == "frame":
+        job = [RenderPass("frame", 8, 2, clear, draws)]
+    else:
+        job = [
+            RenderPass("rt", 8, 2, clear, draws),
+            RenderPass("frame", 8, 2, clear, [blit(rt_texture(), dialect)]),
+        ]
+    got = engine.render_passes(job).rgba
+    expected = np.array([RED] * 6 + [GREEN] * 2)
+    np.testing.assert_array_equal(got, np.broadcast_to(expected, (2, 8, 4)))
+
+
+def _random_rt_pass(dialect: str, rng_seed: int = 11) -> tuple[RenderPass, npt.NDArray[np.int64]]:
+    """Pass 1 copies a random RT_W x RT_H texture 1:1 into "rt" (point, texel centres)."""
+    texels = np.random.default_rng(rng_seed).integers(0, 256, (RT_H, RT_W, 4))
+    draw = blit(texture(texels), dialect)
+    return RenderPass("rt", RT_W, RT_H, (0.0, 0.0, 0.0, 0.0), [draw]), texels
+
+
+@pytest.mark.parametrize("dialect", DIALECTS)
+def test_render_texture_linear_half_resolution(engine: GLEngine, dialect: str) -> None:
+    first, texels = _random_rt_pass(dialect)
+    # A half-size frame: each pixel centre sits on the corner of 2x2 texels.
+    second = RenderPass(
+        "frame",
+        RT_W // 2,
+        RT_H // 2,
+        (0.0, 0.0, 0.0, 0.0),
+        [blit(rt_texture(filter="linear"), dialect)],
+    )
+    got = engine.render_passes([first, second]).rgba
+    assert got.shape == (RT_H // 2, RT_W // 2, 4)
+    blocks = texels.reshape(RT_H // 2, 2, RT_W // 2, 2, 4).mean(axis=(1, 3))
+    assert_close(got, blocks, tol=1)
+    # The copy itself is exact, in the right orientation.
+    exact = engine.render_passes(
+        [
+            first,
+            RenderPass("frame", RT_W, RT_H, (0.0, 0.0, 0.0, 0.0), [blit(rt_texture(), dialect)]),
+        ]
+    ).rgba
+    np.testing.assert_array_equal(exact, texels)
+
+
+@pytest.mark.parametrize("dialect", DIALECTS)
+def test_render_texture_sampled_two_ways(engine: GLEngine, dialect: str) -> None:
+    # One render texture, two draws with different address modes at u in [1, 1.5]:
+    # clamp repeats the last column, wrap starts again at column 0.
+    first, texels = _random_rt_pass(dialect)
+    clamped = in_pass(
+        scene(
+            [quad(-1, -1, 0, 1, 0.5, (1.0, 0.0), (1.5, 1.0))],
+            rt_texture(address="clamp"),
+            1,
+            1,
+            dialect,
+        )
+    )
+    wrapped = in_pass(
+        scene(
+            [quad(0, -1, 1, 1, 0.5, (1.0, 0.0), (1.5, 1.0))],
+            rt_texture(address="wrap"),
+            1,
+            1,
+            dialect,
+        )
+    )
+    got = engine.render_passes(
+        [first, RenderPass("frame", RT_W, RT_H, (0.0, 0.0, 0.0, 0.0), [clamped, wrapped])]
+    ).rgba
+    half = RT_W // 2
+    np.testing.assert_array_equal(got[:, :half], np.repeat(texels[:, -1:], half, axis=1))
+    np.testing.assert_array_equal(got[:, half:], texels[:, :half])
+
+
+@pytest.mark.parametrize("dialect", DIALECTS)
+def test_pass_without_draws_is_cleared(engine: GLEngine, dialect: str) -> None:
+    job = [
+        RenderPass("rt", 4, 4, RT_CLEAR, []),
+        RenderPass("frame", 6, 2, (0.0, 0.0, 0.0, 0.0), [blit(rt_texture(), dialect)]),
+    ]
+    got = engine.render_passes(job).rgba
+    assert (got == unorm(RT_CLEAR)).all()
+
+
+def test_render_is_the_single_pass_job(engine: GLEngine) -> None:
+    draw = _rich_scene("330")
+    np.testing.assert_array_equal(
+        engine.render(draw).rgba,
+        engine.render_passes(
+            [RenderPass("frame", draw.width, draw.height, draw.clear_color, [draw])]
+        ).rgba,
+    )
+
+
+# -- multi-pass errors --------------------------------------------------------------
+
+
+def test_unknown_render_target(engine: GLEngine) -> None:
+    job = [RenderPass("frame", 4, 4, (0.0, 0.0, 0.0, 1.0), [blit(rt_texture("nope"), "330")])]
+    with pytest.raises(ValueError, match="'nope'.*made by no pass"):
+        engine.render_passes(job)
+
+
+def test_render_target_made_later(engine: GLEngine) -> None:
+    job = [
+        RenderPass("a", 4, 4, RT_CLEAR, [blit(rt_texture("b"), "330")]),
+        RenderPass("b", 4, 4, RT_CLEAR, []),
+        RenderPass("frame", 4, 4, RT_CLEAR, [blit(rt_texture("a"), "330")]),
+    ]
+    with pytest.raises(ValueError, match="'b'.*later pass"):
+        engine.render_passes(job)
+
+
+def test_render_target_feedback_loop(engine: GLEngine) -> None:
+    job = [
+        RenderPass("rt", 4, 4, RT_CLEAR, []),
+        RenderPass("rt", 4, 4, RT_CLEAR, [blit(rt_texture("rt"), "330")]),
+        RenderPass("frame", 4, 4, RT_CLEAR, [blit(rt_texture("rt"), "330")]),
+    ]
+    with pytest.raises(ValueError, match="feedback"):
+        engine.render_passes(job)
+
+
+def test_render_target_reused(engine: GLEngine) -> None:
+    # Ping-pong: "rt" is drawn again after "rt2" read it; the frame sees the newest.
+    job = [
+        RenderPass("rt", 4, 4, (1.0, 0.0, 0.0, 1.0), []),
+        RenderPass("rt2", 4, 4, RT_CLEAR, [blit(rt_texture("rt"), "330")]),
+        RenderPass("rt", 2, 2, (0.0, 1.0, 0.0, 1.0), []),
+        RenderPass("frame", 4, 4, RT_CLEAR, [blit(rt_texture("rt"), "330")]),
+    ]
+    assert (engine.render_passes(job).rgba == GREEN).all()
+
+
+@pytest.mark.parametrize(
+    ("targets", "message"),
+    [
+        (["rt"], "last pass must target 'frame'"),
+        (["frame", "rt"], "exactly one pass, the last"),
+        (["frame", "frame"], "exactly one pass, the last"),
+        ([], "at least one pass"),
+    ],
+)
+def test_frame_must_be_last(engine: GLEngine, targets: list[str], message: str) -> None:
+    job = [RenderPass(t, 4, 4, RT_CLEAR, []) for t in targets]
+    with pytest.raises(ValueError, match=message):
+        engine.render_passes(job)
+
+
+def test_mixed_profiles_rejected(engine: GLEngine) -> None:
+    job = [
+        RenderPass("rt", RT_W, RT_H, RT_CLEAR, [top_left_triangle("330")]),
+        RenderPass("frame", RT_W, RT_H, RT_CLEAR, [blit(rt_texture(), "120")]),
+    ]
+    with pytest.raises(ValueError, match="one GL context"):
+        engine.render_passes(job)
+
+
+def test_render_passes_before_open() -> None:
+    with pytest.raises(RuntimeError, match="open"):
+        GLEngine().render_passes(two_pass_job("330"))
+
+
+@pytest.mark.parametrize("dialect", DIALECTS)
+def test_failed_job_restores_state(engine: GLEngine, dialect: str) -> None:
+    # A compile error inside a render-texture pass (clip origin UPPER_LEFT by then)
+    # must leave the context as it was: the frame is upright afterwards.
+    job = two_pass_job(dialect)
+    broken = top_left_triangle(dialect)
+    broken.glsl = {
+        dialect: dict(
+            GLSL[dialect], frag=GLSL[dialect]["frag"].replace("smp0,", "no_such_sampler,")
+        )
+    }
+    job[0].draws.append(broken)
+    with pytest.raises(RuntimeError, match="no_such_sampler"):
+        engine.render_passes(job)
+    direct = engine.render_passes(
+        [RenderPass("frame", RT_W, RT_H, RT_CLEAR, [top_left_triangle(dialect)])]
+    ).rgba
+    np.testing.assert_array_equal(direct, top_left_picture())
+    np.testing.assert_array_equal(
+        engine.render_passes(two_pass_job(dialect)).rgba, top_left_picture()
+    )
+
+
+def test_missing_clip_control(monkeypatch: pytest.MonkeyPatch, engine: GLEngine) -> None:
+    # What a pre-4.5 driver without ARB_clip_control looks like to the engine.
+    assert engine.open().details["clip_control_core"] == "yes"
+    monkeypatch.setattr(engine._contexts["core"].raw, "clip_control", None)
+    with pytest.raises(RuntimeError, match="glClipControl"):
+        engine.render_passes(two_pass_job("330"))
+    # Single-pass jobs need no clip control.
+    direct = engine.render_passes(
+        [RenderPass("frame", RT_W, RT_H, RT_CLEAR, [top_left_triangle("330")])]
+    ).rgba
+    np.testing.assert_array_equal(direct, top_left_picture())

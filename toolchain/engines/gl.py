@@ -23,6 +23,41 @@ GL-specific conventions (see base.py for the shared contract):
   OSMesa and falls back to EGL, recording why in ``details["context_reason"]``.
   Every GL call happens between make-current and release (``with ctx:``):
   OSMesa and Mesa's EGL share one libglapi "current context" slot.
+* Multi-pass jobs (``render_passes``).  ``render(draw)`` is
+  ``render_passes(single_pass(draw))``.  A job runs in one context, so all
+  its draws must need the same profile (330 and 450 may mix; 330 and 120 may
+  not: the two contexts share no objects).  Each pass gets a fresh depth
+  renderbuffer (DEPTH_COMPONENT24, cleared to 1.0) that all of its draws
+  share; a render-texture target is an RGBA8 texture (no mipmaps) of the
+  pass's size, the "frame" target an RGBA8 renderbuffer that is read back.
+  A texture with ``render_target`` binds the newest texture of that name
+  made by an earlier pass, through a sampler object of its own, so one
+  render texture can be sampled with different filter/address settings by
+  different draws.  A pass may target a name again (ping-pong); it may not
+  sample its own target (a feedback loop).
+* Render-texture orientation.  GL's window origin is the bottom-left
+  corner: drawn normally, clip y = +1 lands in the texture's last row,
+  i.e. at t = 1, so sampling it at D3D's v = 0 would fetch the bottom of the
+  picture (upside down relative to D3D and to the Vulkan engine).  The
+  frame pass hides this with its readback flip; a render texture is never
+  read back, so the flip must happen while drawing.  Render-texture passes
+  therefore run under ``glClipControl(GL_UPPER_LEFT, GL_NEGATIVE_ONE_TO_ONE)``
+  (GL 4.5 / ARB_clip_control): the window-space y mapping is mirrored, clip
+  y = +1 goes to row 0 (t = 0 = v 0) and the shaders stay untouched; the
+  depth mode is GL's default, so the z fix-up above still holds.  The frame
+  pass restores ``GL_LOWER_LEFT`` (and keeps readback + flip), and the state
+  is put back to ``GL_LOWER_LEFT`` after every job, failed ones included.
+  Side effects of UPPER_LEFT, both harmless here: the y flip reverses the
+  winding (front/back faces swap; nothing is culled) and ``gl_FragCoord.y``
+  counts from the top in render-texture passes (as D3D's VPOS does) but from
+  the bottom in the frame pass.  When clip control is missing, jobs with a
+  render-texture pass raise RuntimeError (single-pass jobs still run).
+  ``GLEngine(render_target_origin="lower_left")`` skips clip control on
+  purpose: render textures come out upside down, the translation bug the
+  validator's own tests must be able to catch.  The default is correct.
+  (An even number of render-texture hops cancels that flip out, so a test
+  of it needs an odd number.)  ``EngineInfo.details`` records
+  ``clip_control_core``/``clip_control_compat`` and ``render_target_origin``.
 """
 
 from __future__ import annotations
@@ -36,9 +71,19 @@ from typing import Any, Literal, Protocol
 import moderngl
 import numpy as np
 
-from toolchain.engines.base import DrawCall, EngineInfo, EngineUnavailable, Frame, Texture
+from toolchain.engines.base import (
+    DrawCall,
+    EngineInfo,
+    EngineUnavailable,
+    Frame,
+    RenderPass,
+    Texture,
+    single_pass,
+)
 
 Profile = Literal["core", "compat"]
+Origin = Literal["upper_left", "lower_left"]
+FRAME = "frame"
 
 GL_NO_ERROR = "GL_NO_ERROR"
 
@@ -58,6 +103,9 @@ GL_MIRRORED_REPEAT = 0x8370
 GL_FRAMEBUFFER = 0x8D40
 GL_DEPTH_ATTACHMENT = 0x8D00
 GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE = 0x8216
+GL_LOWER_LEFT = 0x8CA1
+GL_UPPER_LEFT = 0x8CA2
+GL_NEGATIVE_ONE_TO_ONE = 0x935E
 
 # mip_filter is ignored: the contract renders mip "none" only, so the
 # minification filter never samples a mip chain.
@@ -267,14 +315,21 @@ class EGLCompatContext:
 
 
 class _RawGL:
-    """The few GL functions called directly (mirrored wrap, border colour, dither)."""
+    """The few GL functions called directly (mirrored wrap, border colour, dither,
+    clip control).  ``clip_control`` is None where the context lacks it."""
 
-    def __init__(self, loader: Loader) -> None:
+    def __init__(self, loader: Loader, has_clip_control: bool) -> None:
         def fn(name: str, restype: Any, *argtypes: Any) -> Any:
             address = loader.load_opengl_function(name)
             if not address:
                 raise EngineUnavailable(f"GL entry point {name} not found")
             return ctypes.CFUNCTYPE(restype, *argtypes)(address)
+
+        # GetProcAddress hands out stubs for anything, so the version or the
+        # extension decides, not the address.
+        self.clip_control: Any = (
+            fn("glClipControl", None, _uint, _uint) if has_clip_control else None
+        )
 
         self.disable = fn("glDisable", None, _uint)
         self.sampler_parameteri = fn("glSamplerParameteri", None, _uint, _uint, _int)
@@ -334,7 +389,9 @@ def _open_context(kind: Literal["osmesa", "egl"], profile: Profile) -> _Context:
             ctx = create(require=_GL_MAJOR * 100 + _GL_MINOR * 10, standalone=True, context=loader)
             home = ctx.simple_framebuffer((1, 1), components=4)
             home.use()
-        return _Context(profile, loader, ctx, _RawGL(loader), home)
+            has_clip_control = ctx.version_code >= 450 or "GL_ARB_clip_control" in ctx.extensions
+            raw = _RawGL(loader, has_clip_control)
+        return _Context(profile, loader, ctx, raw, home)
     except EngineUnavailable:
         loader.release()
         raise
@@ -346,14 +403,28 @@ def _open_context(kind: Literal["osmesa", "egl"], profile: Profile) -> _Context:
 
 
 class GLEngine:
-    """OpenGL engine on Mesa.  ``context`` is "osmesa", "egl" or "auto"."""
+    """OpenGL engine on Mesa.  ``context`` is "osmesa", "egl" or "auto".
+
+    ``render_target_origin`` is "upper_left" (the default and the contract:
+    render textures drawn under glClipControl(GL_UPPER_LEFT), row 0 = top) or
+    "lower_left" (no clip control: render textures upside down, on purpose,
+    so that tests can prove the validator catches the bug).
+    """
 
     name = "gl"
 
-    def __init__(self, context: str = "auto") -> None:
+    def __init__(self, context: str = "auto", render_target_origin: str = "upper_left") -> None:
         if context not in ("osmesa", "egl", "auto"):
             raise ValueError(f"context must be 'osmesa', 'egl' or 'auto', not {context!r}")
+        if render_target_origin not in ("upper_left", "lower_left"):
+            raise ValueError(
+                "render_target_origin must be 'upper_left' or 'lower_left', "
+                f"not {render_target_origin!r}"
+            )
         self.context: str = context
+        self.render_target_origin: Origin = (
+            "upper_left" if render_target_origin == "upper_left" else "lower_left"
+        )
         self._contexts: dict[Profile, _Context] = {}
         self._kind: str = ""  # the context actually opened: "osmesa" or "egl"
         self._info: EngineInfo | None = None
@@ -424,6 +495,7 @@ class GLEngine:
             with c.mgl:
                 infos[profile] = dict(c.mgl.info)
                 details[f"depth_bits_{profile}"] = str(self._depth_bits(c))
+                details[f"clip_control_{profile}"] = "yes" if c.raw.clip_control else "no"
                 _check_error(c.mgl, f"while opening the {profile} context")
             details[f"GL_VERSION_{profile}"] = str(infos[profile]["GL_VERSION"])
             details[f"GL_RENDERER_{profile}"] = str(infos[profile]["GL_RENDERER"])
@@ -437,6 +509,7 @@ class GLEngine:
                 "llvm": parse_llvm_version(renderer),
                 "GL_SUBPIXEL_BITS": str(info["GL_SUBPIXEL_BITS"]),
                 "GL_MAX_TEXTURE_SIZE": str(info["GL_MAX_TEXTURE_SIZE"]),
+                "render_target_origin": self.render_target_origin,
             }
         )
         return EngineInfo(engine="gl", renderer=renderer, version=version, details=details)
@@ -465,22 +538,102 @@ class GLEngine:
 
     # -- rendering ---------------------------------------------------------
 
+    def link(self, dialect: str, vertex: str, fragment: str) -> None:
+        """Compile and link one program in the context ``dialect`` runs on (330: core,
+        120: compatibility); raises RuntimeError with the driver's log if it fails."""
+        if self._info is None:
+            raise RuntimeError("GLEngine.link() called before open()")
+        c = self._contexts[profile_for_dialect(dialect)]
+        with c.mgl:
+            _check_error(c.mgl, "before link")
+            try:
+                program = c.mgl.program(vertex_shader=vertex, fragment_shader=fragment)
+            except moderngl.Error as exc:
+                raise RuntimeError(
+                    f"GLSL {dialect} program failed to compile/link:\n{exc}"
+                ) from exc
+            program.release()
+            _check_error(c.mgl, "after link")
+
     def render(self, draw: DrawCall) -> Frame:
+        """The one-pass job: ``render_passes(single_pass(draw))``."""
         if self._info is None:
             raise RuntimeError("GLEngine.render() called before open()")
-        try:
-            sources = draw.glsl[draw.dialect]
-        except KeyError:
-            raise ValueError(
-                f"DrawCall has no GLSL for dialect {draw.dialect!r} (has {sorted(draw.glsl)})"
-            ) from None
-        c = self._contexts[profile_for_dialect(draw.dialect)]
-        with c.mgl:
-            return self._render(c, draw, sources)
+        return self.render_passes(single_pass(draw))
 
-    def _render(self, c: _Context, draw: DrawCall, sources: dict[str, str]) -> Frame:
+    def render_passes(self, passes: list[RenderPass]) -> Frame:
+        """Run a multi-pass job (see the module comment); returns the "frame" pass."""
+        if self._info is None:
+            raise RuntimeError("GLEngine.render_passes() called before open()")
+        profile = _validate_passes(passes)
+        c = self._contexts[profile]
+        upper_left = self.render_target_origin == "upper_left"
+        if upper_left and c.raw.clip_control is None and any(p.target != FRAME for p in passes):
+            raise RuntimeError(
+                f"render-texture passes need glClipControl (GL 4.5 or GL_ARB_clip_control), "
+                f"which the {profile} context lacks ({c.mgl.info['GL_VERSION']}); "
+                "without it render textures would be upside down"
+            )
+        with c.mgl:
+            return self._run_passes(c, passes, upper_left)
+
+    def _run_passes(self, c: _Context, passes: list[RenderPass], upper_left: bool) -> Frame:
         ctx = c.mgl
         _check_error(ctx, "before render")
+        owned: list[Any] = []  # render textures and their attachments, released last
+        targets: dict[str, Any] = {}  # name -> newest moderngl.Texture of that name
+        data = b""
+        width = height = 0
+        try:
+            for render_pass in passes:
+                width, height = int(render_pass.width), int(render_pass.height)
+                to_frame = render_pass.target == FRAME
+                color: Any
+                if to_frame:
+                    color = ctx.renderbuffer((width, height), 4, dtype="f1")  # RGBA8
+                else:
+                    color = ctx.texture((width, height), 4, dtype="f1")  # RGBA8, no mips
+                owned.append(color)
+                depth = ctx.depth_renderbuffer((width, height))  # DEPTH_COMPONENT24
+                owned.append(depth)
+                fbo = ctx.framebuffer([color], depth)
+                owned.append(fbo)
+                fbo.use()
+                if c.raw.clip_control is not None:
+                    # Render textures: row 0 = clip y +1 (module comment).  The
+                    # frame, and every pass under render_target_origin="lower_left",
+                    # keeps GL's default origin; the frame is flipped on readback.
+                    origin = GL_UPPER_LEFT if upper_left and not to_frame else GL_LOWER_LEFT
+                    c.raw.clip_control(origin, GL_NEGATIVE_ONE_TO_ONE)
+                ctx.viewport = (0, 0, width, height)
+                ctx.scissor = None
+                ctx.enable_only(moderngl.DEPTH_TEST)  # also: no blending, no culling
+                ctx.depth_func = "<"
+                # Dithering is on by default in GL; it must not perturb exact values.
+                c.raw.disable(GL_DITHER)
+                fbo.depth_mask = True
+                fbo.color_mask = (True, True, True, True)
+                fbo.clear(*render_pass.clear_color, depth=1.0)
+                for draw in render_pass.draws:
+                    self._draw(c, draw, targets)
+                if to_frame:
+                    data = fbo.read(components=4, alignment=1, dtype="f1")
+                else:
+                    targets[render_pass.target] = color
+            _check_error(ctx, "after render")
+        finally:
+            if c.raw.clip_control is not None:
+                c.raw.clip_control(GL_LOWER_LEFT, GL_NEGATIVE_ONE_TO_ONE)
+            c.home.use()
+            for obj in reversed(owned):
+                obj.release()
+        rows = np.frombuffer(data, dtype=np.uint8).reshape(height, width, 4)
+        return Frame(rgba=np.ascontiguousarray(rows[::-1]))  # GL reads bottom row first
+
+    def _draw(self, c: _Context, draw: DrawCall, targets: dict[str, Any]) -> None:
+        """One DrawCall into the bound framebuffer; its own objects die with it."""
+        ctx = c.mgl
+        sources = draw.glsl[draw.dialect]
         owned: list[Any] = []  # every GL object made here, released in reverse
         try:
             try:
@@ -492,50 +645,21 @@ class GLEngine:
                     f"GLSL {draw.dialect} program failed to compile/link:\n{exc}"
                 ) from exc
             owned.append(program)
-
-            width, height = int(draw.width), int(draw.height)
-            color = ctx.renderbuffer((width, height), 4, dtype="f1")  # RGBA8
-            owned.append(color)
-            depth = ctx.depth_renderbuffer((width, height))  # DEPTH_COMPONENT24
-            owned.append(depth)
-            fbo = ctx.framebuffer([color], depth)
-            owned.append(fbo)
-            fbo.use()
-            ctx.viewport = (0, 0, width, height)
-            ctx.scissor = None
-            ctx.enable_only(moderngl.DEPTH_TEST)  # also: no blending, no culling
-            ctx.depth_func = "<"
-            # Dithering is on by default in GL; it must not perturb exact values.
-            c.raw.disable(GL_DITHER)
-            fbo.depth_mask = True
-            fbo.color_mask = (True, True, True, True)
-            fbo.clear(*draw.clear_color, depth=1.0)
-
             content = self._vertex_buffers(ctx, program, draw, owned)
             self._uniforms(ctx, program, draw.uniform_block, owned)
             for texture in draw.textures:
-                self._texture(c, program, texture, owned)
-
+                self._texture(c, program, texture, targets, owned)
             indices = np.ascontiguousarray(draw.indices, dtype=np.uint32).reshape(-1)
-            n_vertices = _vertex_count(draw)
-            if indices.size and int(indices.max()) >= n_vertices:
-                # GL does not bounds-check; llvmpipe would read past the buffer.
-                raise ValueError(f"index {int(indices.max())} out of range ({n_vertices} vertices)")
             if indices.size:
                 ibo = ctx.buffer(indices.tobytes())
                 owned.append(ibo)
                 vao = ctx.vertex_array(program, content, ibo, index_element_size=4)
                 owned.append(vao)
                 vao.render(moderngl.TRIANGLES, vertices=int(indices.size))
-
-            data = fbo.read(components=4, alignment=1, dtype="f1")
-            _check_error(ctx, "after render")
+            _check_error(ctx, "after draw")
         finally:
-            c.home.use()
             for obj in reversed(owned):
                 obj.release()
-        rows = np.frombuffer(data, dtype=np.uint8).reshape(height, width, 4)
-        return Frame(rgba=np.ascontiguousarray(rows[::-1]))  # GL reads bottom row first
 
     @staticmethod
     def _vertex_buffers(
@@ -588,15 +712,21 @@ class GLEngine:
         # Absent: the shaders read no uniforms (or all were optimised away).
 
     @staticmethod
-    def _texture(c: _Context, program: Any, texture: Texture, owned: list[Any]) -> None:
+    def _texture(
+        c: _Context, program: Any, texture: Texture, targets: dict[str, Any], owned: list[Any]
+    ) -> None:
         ctx, raw = c.mgl, c.raw
-        rgba = np.ascontiguousarray(texture.rgba, dtype=np.uint8)
-        if rgba.ndim != 3 or rgba.shape[2] != 4:
-            raise ValueError(f"{texture.sampler}: texture must be (H, W, 4), got {rgba.shape}")
-        height, width = int(rgba.shape[0]), int(rgba.shape[1])
-        # Row 0 first, unflipped: GL's t = 0 is the first row, i.e. D3D's v = 0.
-        tex = ctx.texture((width, height), 4, data=rgba.tobytes(), alignment=1, dtype="f1")
-        owned.append(tex)
+        if texture.render_target is not None:
+            # Made by an earlier pass (checked up front), owned by the job.
+            tex = targets[texture.render_target]
+        else:
+            rgba = np.ascontiguousarray(texture.rgba, dtype=np.uint8)
+            if rgba.ndim != 3 or rgba.shape[2] != 4:
+                raise ValueError(f"{texture.sampler}: texture must be (H, W, 4), got {rgba.shape}")
+            height, width = int(rgba.shape[0]), int(rgba.shape[1])
+            # Row 0 first, unflipped: GL's t = 0 is the first row, i.e. D3D's v = 0.
+            tex = ctx.texture((width, height), 4, data=rgba.tobytes(), alignment=1, dtype="f1")
+            owned.append(tex)
         try:
             params = (
                 (GL_TEXTURE_MIN_FILTER, _FILTERS[texture.min_filter]),
@@ -606,8 +736,9 @@ class GLEngine:
             )
         except KeyError as exc:
             raise ValueError(f"{texture.sampler}: unknown filter/address mode {exc}") from None
-        # A sampler object overrides the texture's own state; moderngl's
-        # Sampler knows no MIRRORED_REPEAT, so its parameters are set raw.
+        # A sampler object overrides the texture's own state (so a render
+        # texture sampled by several draws keeps no settings between them);
+        # moderngl's Sampler knows no MIRRORED_REPEAT, so its parameters are set raw.
         sampler = ctx.sampler()
         owned.append(sampler)
         # moderngl 5.13's Sampler lacks the public ``glo`` its other objects have.
@@ -621,6 +752,70 @@ class GLEngine:
         member = program.get(texture.sampler, None)
         if isinstance(member, moderngl.Uniform):
             member.value = texture.binding
+
+
+def _validate_passes(passes: list[RenderPass]) -> Profile:
+    """Everything about a job that can be checked without GL; returns the profile
+    (context) it runs in.  Raises ValueError with what is wrong and where."""
+    if not passes:
+        raise ValueError("a job needs at least one pass (the last one targets 'frame')")
+    frames = [i for i, p in enumerate(passes) if p.target == FRAME]
+    if frames != [len(passes) - 1]:
+        if not frames:
+            raise ValueError(
+                f"the last pass must target 'frame' (it targets {passes[-1].target!r}; "
+                "no pass targets 'frame')"
+            )
+        raise ValueError(
+            f"exactly one pass, the last, must target 'frame' (passes {frames} do, "
+            f"of {len(passes)})"
+        )
+    made: set[str] = set()
+    profiles: dict[Profile, str] = {}
+    for i, render_pass in enumerate(passes):
+        where = f"pass {i} (target {render_pass.target!r})"
+        if not isinstance(render_pass.target, str) or not render_pass.target:
+            raise ValueError(f"pass {i}: the target must be a non-empty name")
+        if int(render_pass.width) < 1 or int(render_pass.height) < 1:
+            raise ValueError(f"{where}: size {render_pass.width}x{render_pass.height}")
+        for j, draw in enumerate(render_pass.draws):
+            if draw.dialect not in draw.glsl:
+                raise ValueError(
+                    f"DrawCall has no GLSL for dialect {draw.dialect!r} "
+                    f"(has {sorted(draw.glsl)}) in {where}, draw {j}"
+                )
+            profiles.setdefault(profile_for_dialect(draw.dialect), draw.dialect)
+            indices = np.asarray(draw.indices)
+            n_vertices = _vertex_count(draw)
+            if indices.size and int(indices.max()) >= n_vertices:
+                # GL does not bounds-check; llvmpipe would read past the buffer.
+                raise ValueError(
+                    f"index {int(indices.max())} out of range ({n_vertices} vertices) "
+                    f"in {where}, draw {j}"
+                )
+            for texture in draw.textures:
+                name = texture.render_target
+                if name is None:
+                    continue
+                if name == render_pass.target:
+                    raise ValueError(
+                        f"{where}, draw {j}: {texture.sampler} samples render target "
+                        f"{name!r}, which this pass draws into (a feedback loop)"
+                    )
+                if name not in made:
+                    later = any(p.target == name for p in passes[i + 1 :])
+                    why = "is made only by a later pass" if later else "is made by no pass"
+                    raise ValueError(
+                        f"{where}, draw {j}: {texture.sampler} samples render target "
+                        f"{name!r}, which {why} (made before this pass: {sorted(made)})"
+                    )
+        made.add(render_pass.target)
+    if len(profiles) > 1:
+        raise ValueError(
+            "a job runs in one GL context, but its dialects need both the core and the "
+            f"compatibility profile ({sorted(profiles.values())})"
+        )
+    return next(iter(profiles), "core")
 
 
 def _vertex_count(draw: DrawCall) -> int:
