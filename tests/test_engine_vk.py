@@ -17,7 +17,14 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from toolchain.engines.base import DrawCall, EngineUnavailable, Texture, VertexAttribute
+from toolchain.engines.base import (
+    DrawCall,
+    EngineUnavailable,
+    RenderPass,
+    Texture,
+    VertexAttribute,
+    single_pass,
+)
 from toolchain.engines.vk import VKEngine
 
 FIXTURE = Path(__file__).parent / "data" / "engine_fixture"
@@ -250,6 +257,175 @@ def test_render_twice_bit_identical(engine: VKEngine) -> None:
     assert first.shape == (27, 33, 4)
     assert np.array_equal(first, second)
     assert len(np.unique(first.reshape(-1, 4), axis=0)) > 10  # really filtered, not flat
+
+
+# -- multi-pass jobs (render to texture) -------------------------------------
+
+SKY = (0.2, 0.4, 0.6, 1.0)  # a clear colour no texture uses: 51, 102, 153, 255
+SKY8 = (51, 102, 153, 255)
+# A triangle in the clip-space top-left, uv (0,0) at its top-left corner.
+TOP_LEFT = ([[-1, 1, 0.5], [0.5, 1, 0.5], [-1, -0.5, 0.5]], [[0, 0], [1, 0], [0, 1]], [[0, 1, 2]])
+
+
+def rt(name: str, **state: object) -> Texture:
+    """A Texture sampling render target ``name`` (point filter unless told otherwise)."""
+    return tex(np.zeros((1, 1, 4), np.uint8), render_target=name, **state)
+
+
+def test_two_pass_render_texture_is_exact(engine: VKEngine) -> None:
+    # Pass 1: a triangle in the clip-space top-left, textured with a 2x2 point-sampled
+    # texture, over a distinct clear colour, into "rt" (16x12, not square on purpose).
+    texels = [[RED, GREEN], [BLUE, (250, 250, 10, 200)]]
+    first = make_draw([TOP_LEFT], tex(texels), (16, 12))
+    first.clear_color = SKY
+    # Pass 2: a full-screen quad, uv (0,0) at clip (-1,+1), sampling "rt" point-wise.
+    copy = make_draw([FULL], rt("rt"), (16, 12))
+    frame = engine.render_passes(
+        [RenderPass("rt", 16, 12, SKY, [first]), RenderPass("frame", 16, 12, CLEAR, [copy])]
+    ).rgba
+    direct = engine.render(first).rgba  # the picture pass 1 drew, read back directly
+    assert frame.dtype == np.uint8 and frame.shape == (12, 16, 4)
+    assert np.array_equal(frame, direct)
+    # Orientation preserved: the triangle is at the top-left, the clear colour elsewhere.
+    assert tuple(frame[0, 0]) == RED and tuple(frame[11, 15]) == SKY8
+    assert tuple(frame[0, 15]) == SKY8 and tuple(frame[11, 0]) == SKY8
+    # u + v <= 1 on the triangle: texels (0,0) red, (0,1) green, (1,0) blue, and the clear.
+    assert tuple(frame[0, 8]) == GREEN and tuple(frame[7, 0]) == BLUE
+    assert len({tuple(c) for c in frame.reshape(-1, 4)}) == 4
+
+
+def test_render_texture_linear_half_resolution_is_2x2_average(engine: VKEngine) -> None:
+    rng = np.random.default_rng(11)
+    texels = rng.integers(0, 256, (12, 16, 4), dtype=np.uint8)
+    fill = make_draw([FULL], tex(texels), (1, 1))  # size ignored inside passes
+    half = make_draw([FULL], rt("big", min_filter="linear", mag_filter="linear"), (1, 1))
+    frame = engine.render_passes(
+        [RenderPass("big", 16, 12, CLEAR, [fill]), RenderPass("frame", 8, 6, CLEAR, [half])]
+    ).rgba
+    assert frame.shape == (6, 8, 4)
+    # Pixel centres land exactly between 2x2 texels of the point-copied render texture.
+    average = texels.astype(float).reshape(6, 2, 8, 2, 4).mean(axis=(1, 3))
+    assert np.abs(frame.astype(float) - average).max() <= 1
+    # Point filtering at the same place picks one of the four instead.
+    point = make_draw([FULL], rt("big"), (1, 1))
+    picked = engine.render_passes(
+        [RenderPass("big", 16, 12, CLEAR, [fill]), RenderPass("frame", 8, 6, CLEAR, [point])]
+    ).rgba
+    blocks = texels.reshape(6, 2, 8, 2, 4).transpose(0, 2, 1, 3, 4).reshape(6, 8, 4, 4)
+    assert all(
+        any((picked[r, c] == blocks[r, c, k]).all() for k in range(4))
+        for r in range(6)
+        for c in range(8)
+    )
+
+
+@pytest.mark.parametrize("near_first", [True, False])
+@pytest.mark.parametrize("target", ["frame", "rt"])
+def test_depth_test_across_draws_of_a_pass(engine: VKEngine, near_first: bool, target: str) -> None:
+    near = make_draw([quad(-1, -1, 0.5, 1, 0.25, (0, 0, 1, 1))], tex([[RED]]))
+    far = make_draw([quad(-0.5, -1, 1, 1, 0.75, (0, 0, 1, 1))], tex([[GREEN]]))
+    # Behind both (drawn last): only shows where neither is, which is nowhere.
+    behind = make_draw([quad(-1, -1, 1, 1, 0.9, (0, 0, 1, 1))], tex([[BLUE]]))
+    draws = [near, far] if near_first else [far, near]
+    for d in (near, far, behind):
+        d.width, d.height, d.clear_color = 3, 3, (1.0, 1.0, 1.0, 1.0)  # all ignored
+    passes = [RenderPass(target, 16, 8, SKY, [*draws, behind])]
+    if target != "frame":
+        passes.append(RenderPass("frame", 16, 8, CLEAR, [make_draw([FULL], rt(target))]))
+    frame = engine.render_passes(passes).rgba
+    assert frame.shape == (8, 16, 4)
+    cols = frame[4]
+    assert (cols[0:4] == RED).all()  # near only
+    assert (cols[4:12] == RED).all()  # overlap: nearer wins whatever the order
+    assert (cols[12:16] == GREEN).all()  # far only
+    # Without "behind", the pass's own clear colour (not the draws') shows at the edges.
+    passes[0] = RenderPass(
+        target, 16, 8, SKY, [make_draw([quad(-1, -1, 0, 1, 0.5, (0, 0, 1, 1))], tex([[RED]]))]
+    )
+    frame = engine.render_passes(passes).rgba
+    assert (frame[:, :8] == RED).all() and (frame[:, 8:] == SKY8).all()
+
+
+def _ping_pong(texels: np.ndarray, linear: bool) -> list[RenderPass]:
+    """a <- texels, b <- a mirrored left-right, a <- b mirrored top-bottom, frame <- a."""
+    h, w = texels.shape[:2]
+    state: dict[str, object] = (
+        {"min_filter": "linear", "mag_filter": "linear", "address_u": "mirror"} if linear else {}
+    )
+    world = np.eye(4)
+    if linear:  # a small rotation and tint so that filtering really mixes texels
+        c, s = np.cos(0.2), np.sin(0.2)
+        world[:2, :2] = [[c, s], [-s, c]]
+    blob = globals_blob(world=world, tint=(0.9, 1.0, 0.8, 1.0)) if linear else None
+    mirror_u = quad(-1, -1, 1, 1, 0.5, (1, 0, 0, 1))
+    mirror_v = quad(-1, -1, 1, 1, 0.5, (0, 1, 1, 0))
+    return [
+        RenderPass("a", w, h, CLEAR, [make_draw([FULL], tex(texels))]),
+        RenderPass("b", w, h, SKY, [make_draw([mirror_u], rt("a", **state), blob=blob)]),
+        RenderPass("a", w, h, SKY, [make_draw([mirror_v], rt("b", **state), blob=blob)]),
+        RenderPass("frame", w, h, CLEAR, [make_draw([FULL], rt("a"))]),
+    ]
+
+
+def test_ping_pong_chain_exact_and_bit_identical(engine: VKEngine) -> None:
+    rng = np.random.default_rng(5)
+    texels = rng.integers(0, 256, (10, 14, 4), dtype=np.uint8)
+    # Point sampling at texel centres: two mirrors are a 180 degree turn, exactly.  The
+    # third pass re-targets "a" while sampling the "a" of the first (no feedback loop).
+    frame = engine.render_passes(_ping_pong(texels, linear=False)).rgba
+    assert np.array_equal(frame, texels[::-1, ::-1])
+    first = engine.render_passes(_ping_pong(texels, linear=True)).rgba
+    second = engine.render_passes(_ping_pong(texels, linear=True)).rgba
+    assert np.array_equal(first, second)
+    assert len(np.unique(first.reshape(-1, 4), axis=0)) > 100  # filtered, not copied
+    assert (first == SKY8).all(axis=2).any()  # the rotation uncovers the clear colour
+
+
+def test_render_is_the_single_pass_job(engine: VKEngine) -> None:
+    draw = make_draw([TOP_LEFT], tex([[RED, GREEN], [BLUE, RED]]), (9, 7))
+    draw.clear_color = SKY
+    assert np.array_equal(engine.render(draw).rgba, engine.render_passes(single_pass(draw)).rgba)
+
+
+def test_render_passes_errors(engine: VKEngine) -> None:
+    fill = make_draw([FULL], tex([[RED]]))
+    use = make_draw([FULL], rt("rt"))
+    with pytest.raises(ValueError, match="unknown render target 'rt': no pass makes it"):
+        engine.render_passes([RenderPass("frame", 4, 4, CLEAR, [use])])
+    with pytest.raises(ValueError, match="unknown render target 'rt': it is first made by pass 1"):
+        engine.render_passes(
+            [
+                RenderPass("other", 4, 4, CLEAR, [use]),
+                RenderPass("rt", 4, 4, CLEAR, [fill]),
+                RenderPass("frame", 4, 4, CLEAR, [use]),
+            ]
+        )
+    with pytest.raises(ValueError, match="it is first made by pass 0"):  # samples itself
+        engine.render_passes(
+            [RenderPass("rt", 4, 4, CLEAR, [use]), RenderPass("frame", 4, 4, CLEAR, [use])]
+        )
+    with pytest.raises(ValueError, match="the last pass must target 'frame', not 'rt'"):
+        engine.render_passes([RenderPass("rt", 4, 4, CLEAR, [fill])])
+    with pytest.raises(ValueError, match="no passes"):
+        engine.render_passes([])
+    with pytest.raises(ValueError, match="only the last pass may target 'frame'"):
+        engine.render_passes(
+            [RenderPass("frame", 4, 4, CLEAR, [fill]), RenderPass("frame", 4, 4, CLEAR, [fill])]
+        )
+    with pytest.raises(ValueError, match="unknown render target 'frame'"):  # not sampleable
+        engine.render_passes(
+            [
+                RenderPass("rt", 4, 4, CLEAR, [fill]),
+                RenderPass("frame", 4, 4, CLEAR, [make_draw([FULL], rt("frame"))]),
+            ]
+        )
+    with pytest.raises(ValueError, match="bad size 0x4"):
+        engine.render_passes([RenderPass("frame", 0, 4, CLEAR, [fill])])
+    # A pass with no draws is just its clear colour; the engine still works after errors.
+    frame = engine.render_passes(
+        [RenderPass("rt", 4, 4, SKY, []), RenderPass("frame", 4, 4, CLEAR, [use])]
+    ).rgba
+    assert (frame == SKY8).all()
 
 
 def test_engine_info(engine: VKEngine) -> None:

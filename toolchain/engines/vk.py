@@ -1,14 +1,38 @@
-"""The ``vk`` engine: draws one DrawCall offscreen with Vulkan (Mesa lavapipe by default).
+"""The ``vk`` engine: draws DrawCalls offscreen with Vulkan (Mesa lavapipe by default).
 
-There is no window and no surface: every render builds an offscreen render pass
-into a ``VK_FORMAT_R8G8B8A8_UNORM`` colour image plus a depth image
-(``D32_SFLOAT``, else a D24 format), clears them to ``draw.clear_color`` and
-depth 1.0, draws with depth test LESS, no culling and no blending, copies the
-colour image into a host-visible staging buffer (``vkCmdCopyImageToBuffer``)
-and waits on a fence.  The instance, device, queue and command pool live from
-``open()`` to ``close()``; everything a DrawCall describes (shaders, pipeline,
-buffers, textures, descriptors, attachments) is created and destroyed per render,
-so renders never share state.
+There is no window and no surface.  ``render(draw)`` is ``render_passes(single_pass(draw))``;
+a job is a list of ``RenderPass`` (see ``base``), all recorded into ONE command buffer,
+submitted once and waited on with a fence:
+
+1. every uploaded texture of every draw is copied from a staging buffer and barriered
+   to SHADER_READ_ONLY_OPTIMAL (transfer write -> vertex/fragment shader read);
+2. each pass, in order, is one Vulkan render pass into its own fresh
+   ``VK_FORMAT_R8G8B8A8_UNORM`` colour image and its own depth image (``D32_SFLOAT``,
+   else a D24 format), both cleared (the pass's ``clear_color``, depth 1.0); its
+   DrawCalls are drawn in order, each with its own pipeline, uniform buffer, vertex/index
+   buffers and descriptor set, sharing the pass's depth attachment: depth test LESS
+   across draws, no culling, no blending.  ``DrawCall.width/height/clear_color`` are
+   ignored here; the viewport, scissor and clear come from the pass;
+3. the "frame" pass (the last, and only it) ends in TRANSFER_SRC_OPTIMAL and is copied
+   into a host-visible staging buffer (``vkCmdCopyImageToBuffer``) for the readback.
+
+Render textures.  A pass whose target is not "frame" makes a render texture of that
+name: usage COLOR_ATTACHMENT | SAMPLED | TRANSFER_SRC, one mip level.  Its render pass
+has ``finalLayout = SHADER_READ_ONLY_OPTIMAL`` and an external subpass dependency
+colour-attachment-output / COLOR_ATTACHMENT_WRITE -> vertex+fragment shader /
+SHADER_READ, so the layout transition and the writes are visible to every later pass.
+A ``Texture`` with ``render_target`` set binds the image of that name made by the
+latest EARLIER pass (its ``rgba`` is ignored) through a sampler built from that
+Texture's filter/address/border state exactly as for uploaded textures.  Naming a
+render target that no earlier pass made, a last pass that is not "frame", or a second
+"frame" is a ValueError before anything is created.  Every pass gets a fresh image, so
+a pass may re-target a name it samples (ping-pong A -> B -> A): it reads the previous
+"A", never its own attachment (no feedback loop).
+
+The instance, device, queue and command pool live from ``open()`` to ``close()``;
+everything a job describes (shaders, pipelines, buffers, textures, render targets,
+descriptors, attachments, render passes) is created per job and destroyed after the
+fence, so jobs never share state.
 
 Orientation and depth, and why nothing is flipped:
 
@@ -25,6 +49,11 @@ Orientation and depth, and why nothing is flipped:
   so unlike GL there is no ``2z - w`` fix-up.
 * Textures are uploaded row 0 first; Vulkan's t = 0 is the first row in memory,
   which is D3D's v = 0 (top), so textures are not flipped either.
+* Render textures get the same negative viewport, so their row 0 is the top of the
+  picture drawn into them (clip y = +1), and sampling them puts that row at t = 0 =
+  v 0: exactly the contract's D3D orientation, with no flip, copy or shader change.
+  Sampling a render texture with a full-screen quad at the same size reproduces it
+  pixel for pixel.
 
 The ``vulkan`` module (cffi) is imported inside ``open()``: importing it without
 ``libvulkan.so.1`` raises OSError, which must surface as EngineUnavailable.  The
@@ -44,11 +73,20 @@ from __future__ import annotations
 import os
 import re
 from collections.abc import Callable
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 
-from .base import DrawCall, EngineInfo, EngineUnavailable, Frame, Texture
+from .base import (
+    DrawCall,
+    EngineInfo,
+    EngineUnavailable,
+    Frame,
+    RenderPass,
+    Texture,
+    single_pass,
+)
 
 _PACKAGES = "install the Debian packages libvulkan1 and mesa-vulkan-drivers"
 _VALIDATION_LAYER = "VK_LAYER_KHRONOS_validation"
@@ -98,6 +136,74 @@ def nearest_border_color(rgba: tuple[float, float, float, float]) -> tuple[float
     """The standard Vulkan border colour closest (Euclidean, RGBA) to ``rgba``."""
     want = np.asarray(rgba, dtype=np.float64)
     return min(_STANDARD_BORDERS, key=lambda c: float(np.sum((np.asarray(c) - want) ** 2)))
+
+
+FRAME = "frame"  # the RenderPass.target whose image render_passes() returns
+
+
+def _check_passes(passes: list[RenderPass]) -> None:
+    """Reject a malformed job with a ValueError before any Vulkan object is made."""
+    if not passes:
+        raise ValueError("render_passes: no passes (the last one must target 'frame')")
+    last = passes[-1].target
+    if last != FRAME:
+        raise ValueError(f"render_passes: the last pass must target 'frame', not {last!r}")
+    early = [i for i, rp in enumerate(passes[:-1]) if rp.target == FRAME]
+    if early:
+        raise ValueError(
+            f"render_passes: only the last pass may target 'frame' (pass {early[0]} does too)"
+        )
+    made: set[str] = set()
+    for i, rp in enumerate(passes):
+        where = f"render_passes: pass {i} (target {rp.target!r})"
+        if not isinstance(rp.target, str) or not rp.target:
+            raise ValueError(f"{where}: the target must be 'frame' or a render-texture name")
+        if int(rp.width) <= 0 or int(rp.height) <= 0:
+            raise ValueError(f"{where}: bad size {rp.width}x{rp.height}")
+        for d, draw in enumerate(rp.draws):
+            for tex in draw.textures:
+                name = tex.render_target
+                if name is None or name in made:
+                    continue
+                later = [j for j, p in enumerate(passes) if p.target == name and j >= i]
+                why = (
+                    f"it is first made by pass {later[0]}, not an earlier one"
+                    if later
+                    else "no pass makes it"
+                )
+                have = ", ".join(repr(n) for n in sorted(made)) or "none"
+                raise ValueError(
+                    f"{where}, draw {d}: texture {tex.sampler!r} samples unknown render "
+                    f"target {name!r}: {why} (render targets made so far: {have})"
+                )
+        if rp.target != FRAME:
+            made.add(rp.target)
+
+
+@dataclass
+class _Target:
+    """A pass's attachments: colour image (frame or render texture) + its own depth."""
+
+    image: Any
+    view: Any
+    framebuffer: Any
+    render_pass: Any
+    width: int
+    height: int
+    clear_color: tuple[float, ...]
+
+
+@dataclass
+class _Prepared:
+    """One DrawCall ready to record: pipeline, descriptors, vertex and index buffers."""
+
+    pipeline: Any
+    layout: Any
+    descriptor_set: Any
+    vertex_buffer: Any
+    offsets: list[int]
+    index_buffer: Any
+    index_count: int
 
 
 class VKEngine:
@@ -329,11 +435,17 @@ class VKEngine:
     # -- rendering ---------------------------------------------------------
 
     def render(self, draw: DrawCall) -> Frame:
+        """The one-pass job: ``render_passes(single_pass(draw))``."""
+        return self.render_passes(single_pass(draw))
+
+    def render_passes(self, passes: list[RenderPass]) -> Frame:
+        """Run a multi-pass job (see the module comment); returns the "frame" pass's image."""
         if self._device is None:
-            raise RuntimeError("VKEngine.render() before open()")
+            raise RuntimeError("VKEngine.render()/render_passes() before open()")
+        _check_passes(passes)  # before any Vulkan object exists
         cleanup: list[Callable[[], None]] = []
         try:
-            return self._render(draw, cleanup)
+            return self._render_passes(passes, cleanup)
         finally:
             # Normally a no-op (the fence was waited on); after an error mid-submit it keeps
             # us from destroying objects the queue may still use.
@@ -511,39 +623,27 @@ class VKEngine:
         cleanup.append(lambda: vk.vkDestroyShaderModule(dev, module, None))
         return module
 
-    def _render(self, draw: DrawCall, cleanup: list[Callable[[], None]]) -> Frame:
+    def _render_pass(self, to_frame: bool, cleanup: list[Callable[[], None]]) -> Any:
+        """The VkRenderPass of a pass: colour + depth, both cleared; depth is discarded.
+
+        The frame's colour ends in TRANSFER_SRC_OPTIMAL for the readback copy; a render
+        texture's ends in SHADER_READ_ONLY_OPTIMAL, which is the layout its descriptors
+        name, with an external dependency that makes the colour writes visible to the
+        shader reads of every later pass (the transition to finalLayout happens between
+        the two scopes of that dependency).
+        """
         vk, dev = self._vk, self._device
-        width, height = int(draw.width), int(draw.height)
-        if width <= 0 or height <= 0:
-            raise ValueError(f"bad frame size {width}x{height}")
-        for stage in ("vert", "frag"):
-            if stage not in draw.spirv:
-                raise ValueError(f"DrawCall has no {stage!r} SPIR-V")
-
-        usage_bits = vk.VK_IMAGE_USAGE_TRANSFER_SRC_BIT | vk.VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT
-        color_format = vk.VK_FORMAT_R8G8B8A8_UNORM
-        color_image, color_view = self._image(
-            width, height, color_format, usage_bits, vk.VK_IMAGE_ASPECT_COLOR_BIT, cleanup
-        )
-        _, depth_view = self._image(
-            width,
-            height,
-            self._depth_format,
-            vk.VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
-            self._depth_aspect,
-            cleanup,
-        )
-
-        # Render pass: clear both, keep colour for the copy, discard depth.
         color_attachment = vk.VkAttachmentDescription(
-            format=color_format,
+            format=vk.VK_FORMAT_R8G8B8A8_UNORM,
             samples=vk.VK_SAMPLE_COUNT_1_BIT,
             loadOp=vk.VK_ATTACHMENT_LOAD_OP_CLEAR,
             storeOp=vk.VK_ATTACHMENT_STORE_OP_STORE,
             stencilLoadOp=vk.VK_ATTACHMENT_LOAD_OP_DONT_CARE,
             stencilStoreOp=vk.VK_ATTACHMENT_STORE_OP_DONT_CARE,
             initialLayout=vk.VK_IMAGE_LAYOUT_UNDEFINED,
-            finalLayout=vk.VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+            finalLayout=vk.VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL
+            if to_frame
+            else vk.VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
         )
         depth_attachment = vk.VkAttachmentDescription(
             format=self._depth_format,
@@ -574,6 +674,7 @@ class VKEngine:
             | vk.VK_PIPELINE_STAGE_EARLY_FRAGMENT_TESTS_BIT
             | vk.VK_PIPELINE_STAGE_LATE_FRAGMENT_TESTS_BIT
         )
+        # Every pass has fresh attachments (initialLayout UNDEFINED): nothing to wait for.
         dep_in = vk.VkSubpassDependency(
             srcSubpass=vk.VK_SUBPASS_EXTERNAL,
             dstSubpass=0,
@@ -583,28 +684,86 @@ class VKEngine:
             dstAccessMask=vk.VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT
             | vk.VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
         )
-        # The colour writes must land before vkCmdCopyImageToBuffer reads them.
-        dep_out = vk.VkSubpassDependency(
-            srcSubpass=0,
-            dstSubpass=vk.VK_SUBPASS_EXTERNAL,
-            srcStageMask=vk.VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT,
-            dstStageMask=vk.VK_PIPELINE_STAGE_TRANSFER_BIT,
-            srcAccessMask=vk.VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT,
-            dstAccessMask=vk.VK_ACCESS_TRANSFER_READ_BIT,
-        )
+        if to_frame:
+            # The colour writes must land before vkCmdCopyImageToBuffer reads them.
+            dep_out = vk.VkSubpassDependency(
+                srcSubpass=0,
+                dstSubpass=vk.VK_SUBPASS_EXTERNAL,
+                srcStageMask=vk.VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT,
+                dstStageMask=vk.VK_PIPELINE_STAGE_TRANSFER_BIT,
+                srcAccessMask=vk.VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT,
+                dstAccessMask=vk.VK_ACCESS_TRANSFER_READ_BIT,
+            )
+        else:
+            # ... and before a later pass samples them (textures are visible to both
+            # shader stages, see the descriptor set layouts).
+            dep_out = vk.VkSubpassDependency(
+                srcSubpass=0,
+                dstSubpass=vk.VK_SUBPASS_EXTERNAL,
+                srcStageMask=vk.VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT,
+                dstStageMask=vk.VK_PIPELINE_STAGE_VERTEX_SHADER_BIT
+                | vk.VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT,
+                srcAccessMask=vk.VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT,
+                dstAccessMask=vk.VK_ACCESS_SHADER_READ_BIT,
+            )
         dependencies = [dep_in, dep_out]
         render_pass_info = vk.VkRenderPassCreateInfo(
             pAttachments=attachments, pSubpasses=subpasses, pDependencies=dependencies
         )
         render_pass = vk.vkCreateRenderPass(dev, render_pass_info, None)
         cleanup.append(lambda: vk.vkDestroyRenderPass(dev, render_pass, None))
+        return render_pass
 
-        views = [color_view, depth_view]
+    def _target(
+        self, rp: RenderPass, render_pass: Any, to_frame: bool, cleanup: list[Callable[[], None]]
+    ) -> _Target:
+        """A pass's colour image (frame or render texture), its own depth image, framebuffer."""
+        vk, dev = self._vk, self._device
+        width, height = int(rp.width), int(rp.height)
+        usage = vk.VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | vk.VK_IMAGE_USAGE_TRANSFER_SRC_BIT
+        if not to_frame:
+            usage |= vk.VK_IMAGE_USAGE_SAMPLED_BIT
+        image, view = self._image(
+            width, height, vk.VK_FORMAT_R8G8B8A8_UNORM, usage, vk.VK_IMAGE_ASPECT_COLOR_BIT, cleanup
+        )
+        _, depth_view = self._image(
+            width,
+            height,
+            self._depth_format,
+            vk.VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
+            self._depth_aspect,
+            cleanup,
+        )
+        views = [view, depth_view]
         framebuffer_info = vk.VkFramebufferCreateInfo(
             renderPass=render_pass, pAttachments=views, width=width, height=height, layers=1
         )
         framebuffer = vk.vkCreateFramebuffer(dev, framebuffer_info, None)
         cleanup.append(lambda: vk.vkDestroyFramebuffer(dev, framebuffer, None))
+        return _Target(
+            image=image,
+            view=view,
+            framebuffer=framebuffer,
+            render_pass=render_pass,
+            width=width,
+            height=height,
+            clear_color=tuple(float(c) for c in rp.clear_color),
+        )
+
+    def _prepare(
+        self,
+        draw: DrawCall,
+        target: _Target,
+        made: dict[str, Any],
+        uploads: list[tuple[Any, Any, int, int]],
+        cleanup: list[Callable[[], None]],
+    ) -> _Prepared:
+        """Everything one DrawCall needs inside ``target``'s pass; texture uploads are queued."""
+        vk, dev = self._vk, self._device
+        width, height = target.width, target.height
+        for stage in ("vert", "frag"):
+            if stage not in draw.spirv:
+                raise ValueError(f"DrawCall has no {stage!r} SPIR-V")
 
         # Resources: uniform block, textures, vertex and index data.
         both_stages = vk.VK_SHADER_STAGE_VERTEX_BIT | vk.VK_SHADER_STAGE_FRAGMENT_BIT
@@ -631,27 +790,21 @@ class VKEngine:
             writes.append((0, vk.VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, None, buffer_infos))
             used.add(0)
 
-        uploads: list[tuple[Any, Any, int, int]] = []  # (staging, image, w, h)
         for tex in draw.textures:
             if tex.binding in used:
                 raise ValueError(f"texture {tex.sampler}: binding {tex.binding} already used")
             used.add(tex.binding)
-            rgba = np.ascontiguousarray(tex.rgba, dtype=np.uint8)
-            if rgba.ndim != 3 or rgba.shape[2] != 4:
-                raise ValueError(f"texture {tex.sampler}: rgba must be (H, W, 4), not {rgba.shape}")
-            th, tw = int(rgba.shape[0]), int(rgba.shape[1])
-            staging, _ = self._buffer(
-                rgba.nbytes, vk.VK_BUFFER_USAGE_TRANSFER_SRC_BIT, rgba.tobytes(), cleanup
-            )
-            image, view = self._image(
-                tw,
-                th,
-                vk.VK_FORMAT_R8G8B8A8_UNORM,
-                vk.VK_IMAGE_USAGE_TRANSFER_DST_BIT | vk.VK_IMAGE_USAGE_SAMPLED_BIT,
-                vk.VK_IMAGE_ASPECT_COLOR_BIT,
-                cleanup,
-            )
-            uploads.append((staging, image, tw, th))
+            if tex.render_target is not None:
+                # Made by an earlier pass and already in SHADER_READ_ONLY_OPTIMAL when this
+                # pass starts (that pass's finalLayout and external dependency).
+                if tex.render_target not in made:
+                    raise ValueError(
+                        f"texture {tex.sampler}: no earlier pass made render target "
+                        f"{tex.render_target!r}"
+                    )
+                view = made[tex.render_target]
+            else:
+                view = self._upload(tex, uploads, cleanup)
             sampler = self._sampler(tex, cleanup)
             layout_bindings.append(
                 vk.VkDescriptorSetLayoutBinding(
@@ -781,7 +934,8 @@ class VKEngine:
         input_assembly = vk.VkPipelineInputAssemblyStateCreateInfo(
             topology=vk.VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST, primitiveRestartEnable=vk.VK_FALSE
         )
-        # Negative height: clip +y (D3D up) lands on row 0; see the module comment.
+        # Negative height: clip +y (D3D up) lands on row 0; see the module comment.  The
+        # same for the frame and for render textures (the pass's size, not the draw's).
         viewport = vk.VkViewport(
             x=0.0,
             y=float(height),
@@ -838,19 +992,77 @@ class VKEngine:
             pDepthStencilState=depth_stencil,
             pColorBlendState=blend,
             layout=pipeline_layout,
-            renderPass=render_pass,
+            renderPass=target.render_pass,
             subpass=0,
         )
         pipeline_infos = [pipeline_info]
         pipeline = vk.vkCreateGraphicsPipelines(dev, None, 1, pipeline_infos, None)[0]
         cleanup.append(lambda: vk.vkDestroyPipeline(dev, pipeline, None))
+        return _Prepared(
+            pipeline=pipeline,
+            layout=pipeline_layout,
+            descriptor_set=descriptor_set,
+            vertex_buffer=vertex_buffer,
+            offsets=offsets,
+            index_buffer=index_buffer,
+            index_count=int(indices.size),
+        )
+
+    def _upload(
+        self,
+        tex: Texture,
+        uploads: list[tuple[Any, Any, int, int]],
+        cleanup: list[Callable[[], None]],
+    ) -> Any:
+        """A sampled image for ``tex.rgba``; the copy is recorded later (``uploads``)."""
+        vk = self._vk
+        rgba = np.ascontiguousarray(tex.rgba, dtype=np.uint8)
+        if rgba.ndim != 3 or rgba.shape[2] != 4:
+            raise ValueError(f"texture {tex.sampler}: rgba must be (H, W, 4), not {rgba.shape}")
+        th, tw = int(rgba.shape[0]), int(rgba.shape[1])
+        staging, _ = self._buffer(
+            rgba.nbytes, vk.VK_BUFFER_USAGE_TRANSFER_SRC_BIT, rgba.tobytes(), cleanup
+        )
+        image, view = self._image(
+            tw,
+            th,
+            vk.VK_FORMAT_R8G8B8A8_UNORM,
+            vk.VK_IMAGE_USAGE_TRANSFER_DST_BIT | vk.VK_IMAGE_USAGE_SAMPLED_BIT,
+            vk.VK_IMAGE_ASPECT_COLOR_BIT,
+            cleanup,
+        )
+        uploads.append((staging, image, tw, th))
+        return view
+
+    def _render_passes(self, passes: list[RenderPass], cleanup: list[Callable[[], None]]) -> Frame:
+        vk, dev = self._vk, self._device
+
+        # Build every pass's objects first.  A render texture's name refers to the image
+        # made by the latest earlier pass: ``made`` is updated after the pass's draws are
+        # prepared, so a pass may re-target a name it samples (ping-pong) and reads the
+        # previous image, never its own attachment.
+        render_passes: dict[bool, Any] = {}  # to_frame -> VkRenderPass
+        made: dict[str, Any] = {}  # render-texture name -> image view
+        uploads: list[tuple[Any, Any, int, int]] = []  # (staging, image, w, h)
+        jobs: list[tuple[_Target, list[_Prepared]]] = []
+        for rp in passes:
+            to_frame = rp.target == FRAME
+            if to_frame not in render_passes:
+                render_passes[to_frame] = self._render_pass(to_frame, cleanup)
+            target = self._target(rp, render_passes[to_frame], to_frame, cleanup)
+            prepared = [self._prepare(draw, target, made, uploads, cleanup) for draw in rp.draws]
+            jobs.append((target, prepared))
+            if not to_frame:
+                made[rp.target] = target.view
+        frame = jobs[-1][0]  # check_passes: the last pass, and only it, is the frame
+        width, height = frame.width, frame.height
 
         readback_size = width * height * 4
         readback, readback_memory = self._buffer(
             readback_size, vk.VK_BUFFER_USAGE_TRANSFER_DST_BIT, None, cleanup
         )
 
-        # Command buffer.
+        # One command buffer: texture uploads, then the passes in order, then the readback.
         cmd_info = vk.VkCommandBufferAllocateInfo(
             commandPool=self._pool,
             level=vk.VK_COMMAND_BUFFER_LEVEL_PRIMARY,
@@ -907,44 +1119,10 @@ class VKEngine:
                 sampling_stages,
             )
 
-        clear_color = vk.VkClearColorValue(float32=[float(c) for c in draw.clear_color])
-        clear_depth = vk.VkClearDepthStencilValue(depth=1.0, stencil=0)
-        clear_values = [
-            vk.VkClearValue(color=clear_color),
-            vk.VkClearValue(depthStencil=clear_depth),
-        ]
-        area_offset = vk.VkOffset2D(x=0, y=0)
-        area_extent = vk.VkExtent2D(width=width, height=height)
-        area = vk.VkRect2D(offset=area_offset, extent=area_extent)
-        pass_begin = vk.VkRenderPassBeginInfo(
-            renderPass=render_pass,
-            framebuffer=framebuffer,
-            renderArea=area,
-            pClearValues=clear_values,
-        )
-        vk.vkCmdBeginRenderPass(cmd, pass_begin, vk.VK_SUBPASS_CONTENTS_INLINE)
-        vk.vkCmdBindPipeline(cmd, vk.VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline)
-        if descriptor_set is not None:
-            descriptor_sets = [descriptor_set]
-            vk.vkCmdBindDescriptorSets(
-                cmd,
-                vk.VK_PIPELINE_BIND_POINT_GRAPHICS,
-                pipeline_layout,
-                0,
-                1,
-                descriptor_sets,
-                0,
-                None,
-            )
-        if vertex_buffer is not None:
-            vertex_buffers = [vertex_buffer] * len(offsets)
-            vk.vkCmdBindVertexBuffers(cmd, 0, len(offsets), vertex_buffers, offsets)
-        if index_buffer is not None:
-            vk.vkCmdBindIndexBuffer(cmd, index_buffer, 0, vk.VK_INDEX_TYPE_UINT32)
-            vk.vkCmdDrawIndexed(cmd, int(indices.size), 1, 0, 0, 0)
-        vk.vkCmdEndRenderPass(cmd)
+        for target, prepared in jobs:
+            self._record_pass(cmd, target, prepared)
 
-        # The render pass left the colour image in TRANSFER_SRC_OPTIMAL.
+        # The frame's render pass left its colour image in TRANSFER_SRC_OPTIMAL.
         out_layers = vk.VkImageSubresourceLayers(
             aspectMask=vk.VK_IMAGE_ASPECT_COLOR_BIT, mipLevel=0, baseArrayLayer=0, layerCount=1
         )
@@ -960,7 +1138,7 @@ class VKEngine:
         )
         out_regions = [out_region]
         vk.vkCmdCopyImageToBuffer(
-            cmd, color_image, vk.VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, readback, 1, out_regions
+            cmd, frame.image, vk.VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, readback, 1, out_regions
         )
         host_barrier = vk.VkBufferMemoryBarrier(
             srcAccessMask=vk.VK_ACCESS_TRANSFER_WRITE_BIT,
@@ -999,3 +1177,44 @@ class VKEngine:
         rgba = np.frombuffer(mapped, dtype=np.uint8).copy().reshape(height, width, 4)
         vk.vkUnmapMemory(dev, readback_memory)
         return Frame(rgba=rgba)
+
+    def _record_pass(self, cmd: Any, target: _Target, prepared: list[_Prepared]) -> None:
+        """Clear the pass's attachments and record its draws in order (one depth buffer)."""
+        vk = self._vk
+        clear_color = vk.VkClearColorValue(float32=list(target.clear_color))
+        clear_depth = vk.VkClearDepthStencilValue(depth=1.0, stencil=0)
+        clear_values = [
+            vk.VkClearValue(color=clear_color),
+            vk.VkClearValue(depthStencil=clear_depth),
+        ]
+        area_offset = vk.VkOffset2D(x=0, y=0)
+        area_extent = vk.VkExtent2D(width=target.width, height=target.height)
+        area = vk.VkRect2D(offset=area_offset, extent=area_extent)
+        pass_begin = vk.VkRenderPassBeginInfo(
+            renderPass=target.render_pass,
+            framebuffer=target.framebuffer,
+            renderArea=area,
+            pClearValues=clear_values,
+        )
+        vk.vkCmdBeginRenderPass(cmd, pass_begin, vk.VK_SUBPASS_CONTENTS_INLINE)
+        for p in prepared:
+            vk.vkCmdBindPipeline(cmd, vk.VK_PIPELINE_BIND_POINT_GRAPHICS, p.pipeline)
+            if p.descriptor_set is not None:
+                descriptor_sets = [p.descriptor_set]
+                vk.vkCmdBindDescriptorSets(
+                    cmd,
+                    vk.VK_PIPELINE_BIND_POINT_GRAPHICS,
+                    p.layout,
+                    0,
+                    1,
+                    descriptor_sets,
+                    0,
+                    None,
+                )
+            if p.vertex_buffer is not None:
+                vertex_buffers = [p.vertex_buffer] * len(p.offsets)
+                vk.vkCmdBindVertexBuffers(cmd, 0, len(p.offsets), vertex_buffers, p.offsets)
+            if p.index_buffer is not None:
+                vk.vkCmdBindIndexBuffer(cmd, p.index_buffer, 0, vk.VK_INDEX_TYPE_UINT32)
+                vk.vkCmdDrawIndexed(cmd, p.index_count, 1, 0, 0, 0)
+        vk.vkCmdEndRenderPass(cmd)
