@@ -786,7 +786,7 @@ def test_render_is_the_single_pass_job(engine: GLEngine) -> None:
 
 def test_unknown_render_target(engine: GLEngine) -> None:
     job = [RenderPass("frame", 4, 4, (0.0, 0.0, 0.0, 1.0), [blit(rt_texture("nope"), "330")])]
-    with pytest.raises(ValueError, match="'nope'.*made by no pass"):
+    with pytest.raises(ValueError, match="'nope'.*no pass makes it"):
         engine.render_passes(job)
 
 
@@ -796,7 +796,7 @@ def test_render_target_made_later(engine: GLEngine) -> None:
         RenderPass("b", 4, 4, RT_CLEAR, []),
         RenderPass("frame", 4, 4, RT_CLEAR, [blit(rt_texture("a"), "330")]),
     ]
-    with pytest.raises(ValueError, match="'b'.*later pass"):
+    with pytest.raises(ValueError, match="'b'.*first made by pass"):
         engine.render_passes(job)
 
 
@@ -825,9 +825,9 @@ def test_render_target_reused(engine: GLEngine) -> None:
     ("targets", "message"),
     [
         (["rt"], "last pass must target 'frame'"),
-        (["frame", "rt"], "exactly one pass, the last"),
-        (["frame", "frame"], "exactly one pass, the last"),
-        ([], "at least one pass"),
+        (["frame", "rt"], "last pass must target 'frame'"),
+        (["frame", "frame"], "only the last pass may target 'frame'"),
+        ([], "no passes"),
     ],
 )
 def test_frame_must_be_last(engine: GLEngine, targets: list[str], message: str) -> None:

@@ -400,7 +400,7 @@ def test_render_passes_errors(engine: VKEngine) -> None:
                 RenderPass("frame", 4, 4, CLEAR, [use]),
             ]
         )
-    with pytest.raises(ValueError, match="it is first made by pass 0"):  # samples itself
+    with pytest.raises(ValueError, match="feedback loop"):  # samples itself
         engine.render_passes(
             [RenderPass("rt", 4, 4, CLEAR, [use]), RenderPass("frame", 4, 4, CLEAR, [use])]
         )
@@ -412,7 +412,7 @@ def test_render_passes_errors(engine: VKEngine) -> None:
         engine.render_passes(
             [RenderPass("frame", 4, 4, CLEAR, [fill]), RenderPass("frame", 4, 4, CLEAR, [fill])]
         )
-    with pytest.raises(ValueError, match="unknown render target 'frame'"):  # not sampleable
+    with pytest.raises(ValueError, match="render target 'frame'"):  # not sampleable
         engine.render_passes(
             [
                 RenderPass("rt", 4, 4, CLEAR, [fill]),

@@ -206,12 +206,13 @@ def test_unorm8_rounding_and_nan() -> None:
     np.testing.assert_array_equal(unorm8(values / 255.0), values)
 
 
-def test_ping_pong_reads_the_previous_image() -> None:
+def test_ping_pong_reads_the_newest_image() -> None:
     half = (0.5, 0.5, 0.5, 1.0)
     passes = [
         _pass("a", (4, 4), _draw(_full(), _tex(), tint=(1.0, 1.0, 1.0, 1.0))),
-        # Samples the "a" of pass 0 while drawing the new "a".
-        _pass("a", (4, 4), _draw(_full(), _point("a"), tint=half)),
+        _pass("b", (4, 4), _draw(_full(), _point("a"), tint=(1.0, 1.0, 1.0, 1.0))),
+        # Draws a new "a" from "b" (a pass may not sample its own target).
+        _pass("a", (4, 4), _draw(_full(), _point("b"), tint=half)),
         _pass("frame", (4, 4), _draw(_full(), _point("a"), tint=half)),
     ]
     frame = _frame(RefEngine(), passes)
@@ -411,7 +412,7 @@ def test_render_is_single_pass_bit_for_bit() -> None:
                 RenderPass("rt", 4, 4, _CLEAR, [_draw(_full(), _point("rt"))]),
                 RenderPass("frame", 4, 4, _CLEAR, []),
             ],
-            "unknown render target 'rt': it is first made by pass 0",
+            "samples render target 'rt', which this pass draws into",
         ),
         ([RenderPass("frame", 0, 4, _CLEAR, [])], "bad size 0x4"),
         ([RenderPass("", 4, 4, _CLEAR, []), RenderPass("frame", 4, 4, _CLEAR, [])], "target must"),

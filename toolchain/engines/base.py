@@ -40,7 +40,11 @@ row 0 of a render texture is the top of the picture drawn into it
 gives that directly; GL draws into render textures with
 ``glClipControl(GL_UPPER_LEFT, GL_NEGATIVE_ONE_TO_ONE)`` (GL 4.5 /
 ARB_clip_control) so no shader changes and no copies are needed.  The last
-pass must target ``"frame"``; ``render(draw)`` is the one-pass job.
+pass, and only it, targets ``"frame"``; a render texture is sampled only
+after the pass that makes it and never by the pass drawing into it (no
+feedback loops; a later pass may draw into the name again and replaces it).
+``render(draw)`` is the one-pass job.  ``check_passes`` enforces these rules
+identically for every engine.
 """
 
 from __future__ import annotations
@@ -110,6 +114,55 @@ class RenderPass:
     height: int
     clear_color: tuple[float, float, float, float]
     draws: list[DrawCall]
+
+
+FRAME = "frame"  # the RenderPass.target whose picture render_passes() returns
+
+
+def check_passes(passes: list[RenderPass]) -> None:
+    """Reject a malformed job with a ValueError, before an engine makes anything."""
+    if not passes:
+        raise ValueError("render_passes: no passes (the last one must target 'frame')")
+    last = passes[-1].target
+    if last != FRAME:
+        raise ValueError(f"render_passes: the last pass must target 'frame', not {last!r}")
+    early = [i for i, rp in enumerate(passes[:-1]) if rp.target == FRAME]
+    if early:
+        raise ValueError(
+            f"render_passes: only the last pass may target 'frame' (pass {early[0]} does too)"
+        )
+    made: set[str] = set()
+    for i, rp in enumerate(passes):
+        where = f"render_passes: pass {i} (target {rp.target!r})"
+        if not isinstance(rp.target, str) or not rp.target:
+            raise ValueError(f"{where}: the target must be 'frame' or a render-texture name")
+        if int(rp.width) <= 0 or int(rp.height) <= 0:
+            raise ValueError(f"{where}: bad size {rp.width}x{rp.height}")
+        for d, draw in enumerate(rp.draws):
+            for tex in draw.textures:
+                name = tex.render_target
+                if name is None:
+                    continue
+                if name == rp.target:
+                    raise ValueError(
+                        f"{where}, draw {d}: texture {tex.sampler!r} samples render target {name!r}, "
+                        "which this pass draws into (a feedback loop)"
+                    )
+                if name in made:
+                    continue
+                later = [j for j, p in enumerate(passes) if p.target == name and j >= i]
+                why = (
+                    f"it is first made by pass {later[0]}, not an earlier one"
+                    if later
+                    else "no pass makes it"
+                )
+                have = ", ".join(repr(n) for n in sorted(made)) or "none"
+                raise ValueError(
+                    f"{where}, draw {d}: texture {tex.sampler!r} samples unknown render "
+                    f"target {name!r}: {why} (render targets made so far: {have})"
+                )
+        if rp.target != FRAME:
+            made.add(rp.target)
 
 
 def single_pass(draw: DrawCall) -> list[RenderPass]:

@@ -72,18 +72,19 @@ import moderngl
 import numpy as np
 
 from toolchain.engines.base import (
+    FRAME,
     DrawCall,
     EngineInfo,
     EngineUnavailable,
     Frame,
     RenderPass,
     Texture,
+    check_passes,
     single_pass,
 )
 
 Profile = Literal["core", "compat"]
 Origin = Literal["upper_left", "lower_left"]
-FRAME = "frame"
 
 GL_NO_ERROR = "GL_NO_ERROR"
 
@@ -757,27 +758,10 @@ class GLEngine:
 def _validate_passes(passes: list[RenderPass]) -> Profile:
     """Everything about a job that can be checked without GL; returns the profile
     (context) it runs in.  Raises ValueError with what is wrong and where."""
-    if not passes:
-        raise ValueError("a job needs at least one pass (the last one targets 'frame')")
-    frames = [i for i, p in enumerate(passes) if p.target == FRAME]
-    if frames != [len(passes) - 1]:
-        if not frames:
-            raise ValueError(
-                f"the last pass must target 'frame' (it targets {passes[-1].target!r}; "
-                "no pass targets 'frame')"
-            )
-        raise ValueError(
-            f"exactly one pass, the last, must target 'frame' (passes {frames} do, "
-            f"of {len(passes)})"
-        )
-    made: set[str] = set()
+    check_passes(passes)
     profiles: dict[Profile, str] = {}
     for i, render_pass in enumerate(passes):
         where = f"pass {i} (target {render_pass.target!r})"
-        if not isinstance(render_pass.target, str) or not render_pass.target:
-            raise ValueError(f"pass {i}: the target must be a non-empty name")
-        if int(render_pass.width) < 1 or int(render_pass.height) < 1:
-            raise ValueError(f"{where}: size {render_pass.width}x{render_pass.height}")
         for j, draw in enumerate(render_pass.draws):
             if draw.dialect not in draw.glsl:
                 raise ValueError(
@@ -793,23 +777,6 @@ def _validate_passes(passes: list[RenderPass]) -> Profile:
                     f"index {int(indices.max())} out of range ({n_vertices} vertices) "
                     f"in {where}, draw {j}"
                 )
-            for texture in draw.textures:
-                name = texture.render_target
-                if name is None:
-                    continue
-                if name == render_pass.target:
-                    raise ValueError(
-                        f"{where}, draw {j}: {texture.sampler} samples render target "
-                        f"{name!r}, which this pass draws into (a feedback loop)"
-                    )
-                if name not in made:
-                    later = any(p.target == name for p in passes[i + 1 :])
-                    why = "is made only by a later pass" if later else "is made by no pass"
-                    raise ValueError(
-                        f"{where}, draw {j}: {texture.sampler} samples render target "
-                        f"{name!r}, which {why} (made before this pass: {sorted(made)})"
-                    )
-        made.add(render_pass.target)
     if len(profiles) > 1:
         raise ValueError(
             "a job runs in one GL context, but its dialects need both the core and the "

@@ -79,12 +79,14 @@ from typing import Any
 import numpy as np
 
 from .base import (
+    FRAME,
     DrawCall,
     EngineInfo,
     EngineUnavailable,
     Frame,
     RenderPass,
     Texture,
+    check_passes,
     single_pass,
 )
 
@@ -136,48 +138,6 @@ def nearest_border_color(rgba: tuple[float, float, float, float]) -> tuple[float
     """The standard Vulkan border colour closest (Euclidean, RGBA) to ``rgba``."""
     want = np.asarray(rgba, dtype=np.float64)
     return min(_STANDARD_BORDERS, key=lambda c: float(np.sum((np.asarray(c) - want) ** 2)))
-
-
-FRAME = "frame"  # the RenderPass.target whose image render_passes() returns
-
-
-def _check_passes(passes: list[RenderPass]) -> None:
-    """Reject a malformed job with a ValueError before any Vulkan object is made."""
-    if not passes:
-        raise ValueError("render_passes: no passes (the last one must target 'frame')")
-    last = passes[-1].target
-    if last != FRAME:
-        raise ValueError(f"render_passes: the last pass must target 'frame', not {last!r}")
-    early = [i for i, rp in enumerate(passes[:-1]) if rp.target == FRAME]
-    if early:
-        raise ValueError(
-            f"render_passes: only the last pass may target 'frame' (pass {early[0]} does too)"
-        )
-    made: set[str] = set()
-    for i, rp in enumerate(passes):
-        where = f"render_passes: pass {i} (target {rp.target!r})"
-        if not isinstance(rp.target, str) or not rp.target:
-            raise ValueError(f"{where}: the target must be 'frame' or a render-texture name")
-        if int(rp.width) <= 0 or int(rp.height) <= 0:
-            raise ValueError(f"{where}: bad size {rp.width}x{rp.height}")
-        for d, draw in enumerate(rp.draws):
-            for tex in draw.textures:
-                name = tex.render_target
-                if name is None or name in made:
-                    continue
-                later = [j for j, p in enumerate(passes) if p.target == name and j >= i]
-                why = (
-                    f"it is first made by pass {later[0]}, not an earlier one"
-                    if later
-                    else "no pass makes it"
-                )
-                have = ", ".join(repr(n) for n in sorted(made)) or "none"
-                raise ValueError(
-                    f"{where}, draw {d}: texture {tex.sampler!r} samples unknown render "
-                    f"target {name!r}: {why} (render targets made so far: {have})"
-                )
-        if rp.target != FRAME:
-            made.add(rp.target)
 
 
 @dataclass
@@ -442,7 +402,7 @@ class VKEngine:
         """Run a multi-pass job (see the module comment); returns the "frame" pass's image."""
         if self._device is None:
             raise RuntimeError("VKEngine.render()/render_passes() before open()")
-        _check_passes(passes)  # before any Vulkan object exists
+        check_passes(passes)  # before any Vulkan object exists
         cleanup: list[Callable[[], None]] = []
         try:
             return self._render_passes(passes, cleanup)

@@ -41,7 +41,16 @@ from typing import Any
 import numpy as np
 import numpy.typing as npt
 
-from toolchain.engines.base import DrawCall, EngineInfo, Frame, RenderPass, Texture, single_pass
+from toolchain.engines.base import (
+    FRAME,
+    DrawCall,
+    EngineInfo,
+    Frame,
+    RenderPass,
+    Texture,
+    check_passes,
+    single_pass,
+)
 from toolchain.engines.ref import raster, sampling
 from toolchain.engines.ref.models import ReferenceModel, get_model
 
@@ -49,7 +58,6 @@ FloatArray = npt.NDArray[np.float64]
 ByteArray = npt.NDArray[np.uint8]
 IntArray = npt.NDArray[np.intp]
 
-FRAME = "frame"  # the RenderPass.target whose image render_passes() returns
 
 FILL_RULE = (
     "edge functions on window positions snapped to 1/256 px, pixel centres at +0.5; "
@@ -166,45 +174,6 @@ RENDER_TARGETS = (
     "RGBA8 UNORM, round(clamp(c,0,1)*255) with numpy round-half-even, NaN -> 0; "
     "row 0 = top = v 0; one depth buffer per pass shared by its draws (LESS)"
 )
-
-
-def check_passes(passes: list[RenderPass]) -> None:
-    """Reject a malformed job with a ValueError (the vk engine's rules)."""
-    if not passes:
-        raise ValueError("render_passes: no passes (the last one must target 'frame')")
-    last = passes[-1].target
-    if last != FRAME:
-        raise ValueError(f"render_passes: the last pass must target 'frame', not {last!r}")
-    early = [i for i, rp in enumerate(passes[:-1]) if rp.target == FRAME]
-    if early:
-        raise ValueError(
-            f"render_passes: only the last pass may target 'frame' (pass {early[0]} does too)"
-        )
-    made: set[str] = set()
-    for i, rp in enumerate(passes):
-        where = f"render_passes: pass {i} (target {rp.target!r})"
-        if not isinstance(rp.target, str) or not rp.target:
-            raise ValueError(f"{where}: the target must be 'frame' or a render-texture name")
-        if int(rp.width) <= 0 or int(rp.height) <= 0:
-            raise ValueError(f"{where}: bad size {rp.width}x{rp.height}")
-        for d, draw in enumerate(rp.draws):
-            for tex in draw.textures:
-                name = tex.render_target
-                if name is None or name in made:
-                    continue
-                later = [j for j, p in enumerate(passes) if p.target == name and j >= i]
-                why = (
-                    f"it is first made by pass {later[0]}, not an earlier one"
-                    if later
-                    else "no pass makes it"
-                )
-                have = ", ".join(repr(n) for n in sorted(made)) or "none"
-                raise ValueError(
-                    f"{where}, draw {d}: texture {tex.sampler!r} samples unknown render "
-                    f"target {name!r}: {why} (render targets made so far: {have})"
-                )
-        if rp.target != FRAME:
-            made.add(rp.target)
 
 
 def _textures(
