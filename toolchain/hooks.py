@@ -124,7 +124,10 @@ def fx_check(args: argparse.Namespace, config: Config, emit: Emit) -> int:
     else:
         emit(diags)
     if args.format != "json":
-        _say(f"fx-check: {out}/ was out of date; {len(changed)} file(s) written or removed:")
+        _say(
+            f"fx-check: {out}/ was out of date ({len(plan.compiled)} effect(s) compiled); "
+            f"{len(changed)} file(s) written or removed:"
+        )
         for line in lines:
             print(line, file=sys.stderr)
         _say(f"fx-check: stage them with `git add {out}` and commit again")
@@ -225,7 +228,9 @@ def fx_render(args: argparse.Namespace, config: Config, emit: Emit) -> int:
 
 def add_parsers(sub: Any, common: Callable[[argparse.ArgumentParser], None]) -> None:
     """``lantern hook fx-check|fx-render FILES...`` (``sub``: the subparsers of ``lantern hook``)."""
-    c = sub.add_parser("fx-check", help="pre-commit: build what FILES touch; fail if outputs changed")
+    c = sub.add_parser(
+        "fx-check", help="pre-commit: build what FILES touch; fail if outputs changed"
+    )
     c.add_argument("files", nargs="*", metavar="FILE")
     c.add_argument("--jobs", "-j", type=int, default=None)
     common(c)

@@ -17,6 +17,7 @@ import hashlib
 import json
 import os
 import tempfile
+import threading
 from collections.abc import Iterator
 from concurrent.futures import ThreadPoolExecutor
 from contextlib import contextmanager
@@ -95,7 +96,12 @@ def _read_manifest(output: Path) -> dict[str, Any]:
 
 
 def _compile_effect(
-    path: Path, source: Path, fingerprint: str, versions: dict[str, str], jobs: int
+    path: Path,
+    source: Path,
+    fingerprint: str,
+    versions: dict[str, str],
+    jobs: int,
+    slots: threading.BoundedSemaphore | None = None,
 ) -> tuple[dict[str, Any], dict[str, bytes]]:  # noqa: E501
     effect = load_effect(path, source, __version__)
     names = [f.name for f in effect.pp.files]
@@ -117,7 +123,10 @@ def _compile_effect(
     def work(key: tuple[str, str]) -> PassOutput:
         t = techniques[key[0]]
         p = next(p for p in t.passes if p.name == key[1])
-        return compile_pass(effect, t, p, units[key])
+        if slots is None:
+            return compile_pass(effect, t, p, units[key])
+        with slots:  # one tool process per slot, across all effects of the build
+            return compile_pass(effect, t, p, units[key])
 
     with ThreadPoolExecutor(max_workers=max(1, jobs)) as pool:
         results = list(pool.map(_capture(work), keys))
@@ -180,7 +189,10 @@ def plan(source: Path, output: Path, jobs: int | None = None) -> Plan:
             entries[path.stem] = entry
             result.expected.update(fresh)
     with ThreadPoolExecutor(max_workers=max(1, min(jobs, len(todo) or 1))) as pool:
-        compile_one = _capture(lambda p: _compile_effect(p, source, fingerprint, versions, jobs))
+        slots = threading.BoundedSemaphore(max(1, jobs))
+        compile_one = _capture(
+            lambda p: _compile_effect(p, source, fingerprint, versions, jobs, slots)
+        )
         results = list(pool.map(compile_one, todo))
     for path, (res, error) in zip(todo, results, strict=True):
         result.compiled.append(path.stem)
@@ -242,9 +254,10 @@ def existing_files(output: Path) -> dict[str, Path]:
         return {}
     out = {}
     for f in output.rglob("*"):
-        if f.is_file() and not any(part.startswith(".") for part in f.relative_to(output).parts):
-            if f.suffix in OWNED_SUFFIXES:
-                out[f.relative_to(output).as_posix()] = f
+        rel = f.relative_to(output)
+        hidden = any(part.startswith(".") for part in rel.parts)
+        if f.is_file() and not hidden and f.suffix in OWNED_SUFFIXES:
+            out[rel.as_posix()] = f
     return out
 
 
@@ -329,12 +342,16 @@ def build_one(path: Path, output: Path, jobs: int | None = None) -> tuple[Plan, 
         result = Plan()
         versions = tools.versions()
         try:
-            entry, files = _compile_effect(path, source, _fingerprint(), versions, jobs or os.cpu_count() or 1)
+            entry, files = _compile_effect(
+                path, source, _fingerprint(), versions, jobs or os.cpu_count() or 1
+            )
         except LanternError as exc:
             result.diagnostics.extend(exc.diagnostics)
             return result, []
         result.expected.update(files)
-        result.expected[MANIFEST] = mf.dumps(mf.manifest(__version__, versions, {path.stem: entry})).encode()
+        result.expected[MANIFEST] = mf.dumps(
+            mf.manifest(__version__, versions, {path.stem: entry})
+        ).encode()
         diff = compare(result, output)
         # Only this effect's files are ours to remove in a folder chosen by the user.
         diff.extra = [r for r in diff.extra if r.startswith(path.stem + "/")]

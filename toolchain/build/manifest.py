@@ -28,9 +28,11 @@ Schema (version 1)::
       }
     }
 
-``offset`` is the SPIR-V Offset of the member in the uniform block (std140,
-as glslang lays out a cbuffer without ``--hlsl-offsets``) and is the only
-offset an engine may use.  Paths are relative to the output folder, '/'
+``offset`` is the SPIR-V Offset of the member in the uniform block (std140:
+the HLSL unit pins every member there with ``packoffset``) and is the only
+offset an engine may use.  Every numeric parameter occupies float32 slots,
+whatever its HLSL type (``bool``, ``int``, ``half`` included; ``type`` keeps
+the HLSL spelling), as in D3D9's float constant registers.  Paths are relative to the output folder, '/'
 separated.  Keys are written sorted; lists keep declaration order.
 """
 
@@ -43,10 +45,9 @@ from typing import Any
 from toolchain.compile.conventions import CONVENTIONS
 from toolchain.compile.pipeline import DIALECTS, PassOutput
 from toolchain.compile.spirv import BLOCK_INSTANCE_NAME, Member
-from toolchain.frontend.effect import Effect
-from toolchain.frontend.parser import TEXTURE_TYPES
 from toolchain.frontend import ast
-from toolchain.frontend.effect import annotation_values, render_value
+from toolchain.frontend.effect import Effect, annotation_values, render_value
+from toolchain.frontend.parser import TEXTURE_TYPES
 from toolchain.translate.semantics import components
 from toolchain.translate.unit import Unit
 
@@ -113,12 +114,22 @@ def effect_entry(
         offset = member.offset if member else None
         if offset is not None:
             block_size = max(block_size, offset + size)
-        uniforms.append({
-            "name": u.name, "type": u.type, "array": u.array, "semantic": u.semantic,
-            "register": u.register, "offset": offset, "size": size,
-            "matrix_layout": ("row_major" if row_major else "column_major") if _MATRIX.match(u.type) else None,
-            "default": u.default, "annotations": u.annotations,
-        })
+        uniforms.append(
+            {
+                "name": u.name,
+                "type": u.type,
+                "array": u.array,
+                "semantic": u.semantic,
+                "register": u.register,
+                "offset": offset,
+                "size": size,
+                "matrix_layout": ("row_major" if row_major else "column_major")
+                if _MATRIX.match(u.type)
+                else None,
+                "default": u.default,
+                "annotations": u.annotations,
+            }
+        )
     block_size = (block_size + 15) // 16 * 16
     textures = [
         {"name": d.name, "type": d.type.name, "annotations": annotation_values(d.annotations)}
@@ -126,8 +137,14 @@ def effect_entry(
         if isinstance(d, ast.Variable) and d.type.name in TEXTURE_TYPES
     ]
     samplers = [
-        {"name": s.name, "type": s.type, "register": f"s{s.register}", "binding": 1 + s.register,
-         "texture": s.texture, "states": s.states}
+        {
+            "name": s.name,
+            "type": s.type,
+            "register": f"s{s.register}",
+            "binding": 1 + s.register,
+            "texture": s.texture,
+            "states": s.states,
+        }
         for s in effect.samplers
     ]
     techniques = []
@@ -146,24 +163,39 @@ def effect_entry(
                     "compile_args": [render_value(a) for a in st.args],
                     "files": {k: {"path": v, "sha256": sha256(files[v])} for k, v in paths.items()},
                 }
-            tpasses.append({
-                "name": p.name,
-                "annotations": p.annotations,
-                "render_states": [list(s) for s in p.render_states],
-                "vertex_inputs": [
-                    {"semantic": w.semantic, "location": w.location, "name": w.name, "type": w.type}
-                    for w in vparams if w.direction == "in"
-                ],
-                "varyings": [
-                    {"semantic": w.semantic, "location": w.location, "name": w.name, "type": w.type}
-                    for w in vparams if w.direction == "out" and w.location is not None
-                ],
-                "outputs": [
-                    {"semantic": w.semantic, "location": w.location, "name": w.name}
-                    for w in fparams if w.direction == "out"
-                ],
-                "stages": stages,
-            })
+            tpasses.append(
+                {
+                    "name": p.name,
+                    "annotations": p.annotations,
+                    "render_states": [list(s) for s in p.render_states],
+                    "vertex_inputs": [
+                        {
+                            "semantic": w.semantic,
+                            "location": w.location,
+                            "name": w.name,
+                            "type": w.type,
+                        }
+                        for w in vparams
+                        if w.direction == "in"
+                    ],
+                    "varyings": [
+                        {
+                            "semantic": w.semantic,
+                            "location": w.location,
+                            "name": w.name,
+                            "type": w.type,
+                        }
+                        for w in vparams
+                        if w.direction == "out" and w.location is not None
+                    ],
+                    "outputs": [
+                        {"semantic": w.semantic, "location": w.location, "name": w.name}
+                        for w in fparams
+                        if w.direction == "out"
+                    ],
+                    "stages": stages,
+                }
+            )
         techniques.append({"name": t.name, "annotations": t.annotations, "passes": tpasses})
     return {
         "source": effect.pp.files[0].name,

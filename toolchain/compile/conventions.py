@@ -46,6 +46,12 @@ The D3D9 half-pixel offset
 ``const`` globals
     An uninitialised global ``const`` is a parameter the application sets in
     fxc, but a constant zero in glslang; the translator keeps it a uniform.
+
+Numeric parameters
+    D3D9 keeps ``bool``, ``int`` and ``half`` effect parameters in its float
+    constant registers; so does lantern's uniform block (GLSL 120 / ES 100
+    flatten it into one ``vec4`` array, which needs one element type).  The
+    application writes float32 for every parameter.
 """
 
 from __future__ import annotations
@@ -76,4 +82,7 @@ CONVENTIONS: dict[str, Any] = {
     "COLOR1 4, BLENDINDICES0 5, TANGENT0 6, BINORMAL0 7, TEXCOORD0-7 8-15",
     "varying_locations": "by semantic: TEXCOORD0-9 0-9, COLOR0-1 10-11, FOG0 12; names v_<SEMANTIC>",
     "vertex_color_clamp": "COLORn outputs of vs_1_1..vs_2_x are saturated, as D3D9 does",
+    "numeric_parameters": "bool, int, uint, half and double parameters are stored as float32 "
+    "of the same shape (D3D9's float constant registers): write 1.0 / 0.0 for a bool, "
+    "float(n) for an int",
 }

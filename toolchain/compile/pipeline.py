@@ -105,7 +105,9 @@ def _tool(
         return tools.run(tool, args, cwd=cwd)
     except tools.ToolFailure as exc:
         raise LanternError.at(
-            _stage_coord(p, stage), f"{exc} while working on {_where(effect, t, p, stage)}", "FX9003"
+            _stage_coord(p, stage),
+            f"{exc} while working on {_where(effect, t, p, stage)}",
+            "FX9003",
         ) from None
 
 

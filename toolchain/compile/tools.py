@@ -40,6 +40,7 @@ def timeout_s() -> float:
         )
     return value
 
+
 # tool -> (Debian package, how to ask its version)
 TOOLS = {
     "glslangValidator": ("glslang-tools", ["--version"]),
@@ -132,7 +133,9 @@ def run(
     if proc.returncode - 128 in _FATAL:
         # A shell wrapper reports its child's fatal signal as 128 + N.
         raise ToolFailure(f"{tool} crashed ({_signal_name(proc.returncode - 128)})")
-    return ToolResult(proc.returncode, out.decode("utf-8", "replace"), err.decode("utf-8", "replace"))
+    return ToolResult(
+        proc.returncode, out.decode("utf-8", "replace"), err.decode("utf-8", "replace")
+    )
 
 
 def _kill(proc: subprocess.Popen[bytes]) -> None:
@@ -168,6 +171,7 @@ def _ask_version(tool: str) -> str:
 @cache
 def versions() -> dict[str, str]:
     """Version line of each tool; cached on disk per binary identity."""
+    timeout_s()  # a bad LANTERN_TOOL_TIMEOUT is reported by every build, not just some
     cache_path = _cache_file()
     try:
         stored = json.loads(cache_path.read_text())

@@ -425,6 +425,15 @@ class _Builder:
             )
         if not passes:
             self.fail(t.coord, f"technique {name} has no pass", "FX3008")
+        seen: set[str] = set()
+        for pm in passes:  # each pass is a folder of outputs: the names must differ
+            if pm.name in seen:
+                self.fail(
+                    pm.coord,
+                    f"pass {pm.name} of technique {name} is defined more than once",
+                    "FX3009",
+                )
+            seen.add(pm.name)
         self.e.techniques.append(
             TechniqueModel(name, t.coord, passes, annotation_values(t.annotations))
         )

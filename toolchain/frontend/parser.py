@@ -467,7 +467,10 @@ class Parser:
             t = self.tok
             if t.kind == EOF:
                 opener = stack[-1] if stack else t
-                raise self.error(f"unmatched {opener.text!r}", opener)
+                closer = pairs.get(opener.text, close)
+                raise self.error(
+                    f"unmatched {opener.text!r}: the file ends before its {closer!r}", opener
+                )
             self.advance()
             if t.text in pairs:
                 stack.append(t)
@@ -478,7 +481,14 @@ class Parser:
                 if not stack:
                     return
             elif t.text in pairs.values():
-                raise self.error(f"unexpected {t.text!r}", t)
+                if not stack:
+                    raise self.error(f"unexpected {t.text!r}", t)
+                opener = stack[-1]
+                raise self.error(
+                    f"unexpected {t.text!r}: expected {pairs[opener.text]!r} to close the "
+                    f"{opener.text!r} at line {opener.coord.line} column {opener.coord.col}",
+                    t,
+                )
 
     def skip_statement(self) -> None:
         while not self.at(";"):

@@ -70,7 +70,11 @@ class Preprocessor:
         path = path.resolve()
         out: list[Token] = []
         self._file(path, out, None)
-        end = out[-1].coord if out else Coord(self.files[0].display, 1, 1)
+        if out:  # just after the last token: "found the end of the file" points there
+            last = out[-1].coord
+            end = Coord(last.file, last.line, last.col + len(out[-1].text))
+        else:
+            end = Coord(self.files[0].display, 1, 1)
         out.append(Token(EOF, "", end))
         return Preprocessed(out, self.files, {f.display: f for f in self.files})
 
@@ -394,11 +398,11 @@ class Preprocessor:
             t = args[k]
             if t.text == "defined":
                 if k + 1 < len(args) and args[k + 1].text == "(":
-                    if k + 3 >= len(args) + 1 or args[k + 3].text != ")":
+                    if k + 3 >= len(args) or args[k + 2].kind != IDENT or args[k + 3].text != ")":
                         raise LanternError.at(t.coord, "defined( needs a name and ')'", "FX1115")
                     name = args[k + 2].text
                     k += 4
-                elif k + 1 < len(args):
+                elif k + 1 < len(args) and args[k + 1].kind == IDENT:
                     name = args[k + 1].text
                     k += 2
                 else:

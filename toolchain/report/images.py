@@ -17,7 +17,7 @@ def png_bytes(rgba: npt.NDArray[np.uint8]) -> bytes:
     if img.shape[-1] == 4:
         img[..., 3] = 255
     buf = io.BytesIO()
-    Image.fromarray(img, "RGBA").save(buf, format="PNG", optimize=False)
+    Image.fromarray(img, "RGBA").save(buf, format="PNG", optimize=False, compress_level=1)
     return buf.getvalue()
 
 

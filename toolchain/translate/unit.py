@@ -22,7 +22,8 @@ What the unit changes relative to the effect, and why:
   ``#line`` markers naming the source file relative to the source root, so a
   glslang error inside a function body maps back to the ``.fx`` line.
 * A wrapper entry point ``lantern_main`` flattens the stage interface (see
-  ``wrapper``).
+  ``wrapper``); the vertex stage writes only the varyings its pass's pixel
+  shader reads.
 """
 
 from __future__ import annotations
@@ -70,7 +71,8 @@ def translate_pass(
     ps_sig = wrap.signature(effect, ps_stage, errors)
     if errors:
         raise LanternError(errors)
-    vs_wrap = wrap.vertex_wrapper(vs_sig, vs_stage.profile, errors)
+    reads = {slot.semantic for slot in ps_sig.inputs}
+    vs_wrap = wrap.vertex_wrapper(vs_sig, vs_stage.profile, errors, reads)
     ps_wrap = wrap.pixel_wrapper(ps_sig, vs_sig, errors)
     if errors:
         raise LanternError(errors)

@@ -12,6 +12,7 @@ each with an explicit location from ``semantics``.
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass, field
 
 from toolchain.diagnostics import Coord, Diagnostic
@@ -174,6 +175,10 @@ def _collect(
     out.append(Slot(canonical(semantic), type_name, path, coord))
 
 
+def _is_position(semantic: str) -> bool:
+    return re.fullmatch(r"POSITION\d+", semantic) is not None
+
+
 def _vector_check(slot: Slot, what: str, errors: list[Diagnostic]) -> int:
     n = components(slot.type)
     if n is None:
@@ -188,7 +193,12 @@ def _vector_check(slot: Slot, what: str, errors: list[Diagnostic]) -> int:
     return n
 
 
-def vertex_wrapper(sig: Signature, profile: str, errors: list[Diagnostic]) -> Wrapper:
+def vertex_wrapper(
+    sig: Signature, profile: str, errors: list[Diagnostic], read: set[str] | None = None
+) -> Wrapper:
+    """The vertex stage's wrapper.  ``read``: the semantics the pass's pixel shader
+    reads; other outputs are checked but not emitted, so both stages declare the
+    same varyings (GL links by name; ES 2.0 guarantees only 8 varying vectors)."""
     params: list[WrapperParam] = []
     body: list[str] = [f"{t} {n};" for t, n in sig.locals]
     seen: set[str] = set()
@@ -228,7 +238,7 @@ def vertex_wrapper(sig: Signature, profile: str, errors: list[Diagnostic]) -> Wr
             )
             continue
         seen.add(s.semantic)
-        if s.semantic.startswith("POSITION"):
+        if _is_position(s.semantic):
             if has_position:
                 errors.append(
                     Diagnostic(s.coord, "the vertex shader writes two positions", "FX3020")
@@ -249,6 +259,8 @@ def vertex_wrapper(sig: Signature, profile: str, errors: list[Diagnostic]) -> Wr
             )
             continue
         _vector_check(s, "vertex output", errors)
+        if read is not None and s.semantic not in read:
+            continue
         name = f"v_{s.semantic}"
         params.append(WrapperParam("out", s.type, name, s.semantic, VARYING_LOCATIONS[s.semantic]))
         # D3D9 clamps colour interpolators of SM1/SM2 vertex shaders to [0, 1].
@@ -270,12 +282,12 @@ def vertex_wrapper(sig: Signature, profile: str, errors: list[Diagnostic]) -> Wr
 
 
 def pixel_wrapper(sig: Signature, vs: Signature, errors: list[Diagnostic]) -> Wrapper:
-    written = {s.semantic: s for s in vs.outputs if not s.semantic.startswith("POSITION")}
+    written = {s.semantic: s for s in vs.outputs if not _is_position(s.semantic)}
     params: list[WrapperParam] = []
     body: list[str] = [f"{t} {n};" for t, n in sig.locals]
     seen: set[str] = set()
     for s in sig.inputs:
-        if s.semantic.startswith("POSITION"):
+        if _is_position(s.semantic):
             body.append(f"{s.path} = ({s.type})0;  // not a varying in SM2/SM3")
             continue
         if s.semantic not in VARYING_LOCATIONS:
@@ -311,8 +323,9 @@ def pixel_wrapper(sig: Signature, vs: Signature, errors: list[Diagnostic]) -> Wr
     call = f"{sig.function.name}({', '.join(sig.call_args)});"
     body.append(f"{sig.returns} r = {call}" if sig.returns else call)
     for s in sig.outputs:
-        if s.semantic.startswith("COLOR"):
-            index = int(s.semantic[5:])
+        colour = re.fullmatch(r"COLOR(\d+)", s.semantic)
+        if colour:
+            index = int(colour.group(1))
             if index > 3:
                 errors.append(
                     Diagnostic(

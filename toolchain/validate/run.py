@@ -48,6 +48,64 @@ def select_scenes(args: argparse.Namespace, config: Config) -> list[Scene]:
     return scenes
 
 
+_JOB: dict[str, Any] = {}  # what forked judging workers read (set just before the pool starts)
+
+
+def _judge_one(index: int) -> tuple[dict[str, Any], dict[str, bytes], Any]:
+    s, case, bits, (first, second) = _JOB["tasks"][index]
+    ref = _JOB["refs"][s.name]
+    edges = _JOB["edges"]
+    j = judge(
+        ref.rgba,
+        edges.get(s.name, ref.primitive),
+        s.clear_color,
+        first,
+        second,
+        _JOB["tol"],
+        bits,
+        check_registration=s.name not in edges,
+        chain_gain=chain_gain(s),
+    )
+    base = f"images/{s.name}/{case}"
+    case_images = {
+        f"{base}.png": png_bytes(first),
+        f"{base}-diff.png": png_bytes(heatmap(j.diff, FULL_SCALE_LSB)),
+        f"{base}-mask.png": png_bytes(error_mask(j.over, j.band, ref.coverage)),
+    }
+    update = {
+        "status": j.status,
+        "reasons": j.reasons,
+        "metrics": j.metrics,
+        "max_abs_error": j.metrics["max_abs_error"],
+        "mean_abs_error": j.metrics["mean_abs_error"],
+        "images": {"frame": f"{base}.png", "diff": f"{base}-diff.png", "mask": f"{base}-mask.png"},
+    }
+    return update, case_images, j.band
+
+
+def _judge_all(
+    tasks: list[Any], refs: dict[str, Any], edges: dict[str, Any], tol: Tolerance
+) -> dict[tuple[str, str], Any]:  # noqa: E501
+    """Judge every rendered case, in forked workers (FLIP and PNG encoding dominate)."""
+    import multiprocessing as mp
+    import os
+    from concurrent.futures import ProcessPoolExecutor
+
+    _JOB.update(tasks=tasks, refs=refs, edges=edges, tol=tol)
+    try:
+        workers = min(len(tasks), os.cpu_count() or 1)
+        if workers <= 1:
+            results = [_judge_one(i) for i in range(len(tasks))]
+        else:
+            with ProcessPoolExecutor(
+                max_workers=workers, mp_context=mp.get_context("fork")
+            ) as pool:
+                results = list(pool.map(_judge_one, range(len(tasks))))
+    finally:
+        _JOB.clear()
+    return {(t[0].name, t[1]): res for t, res in zip(tasks, results, strict=True)}
+
+
 def chain_gain(scene: Scene) -> float:
     """How much the render-texture chain after the scene amplifies a rounding difference."""
     if scene.bloom is None:
@@ -110,6 +168,16 @@ def run_validate(args: argparse.Namespace, config: Config) -> int:
         if r.unavailable:
             executor.progress(f"{b} unavailable: {r.unavailable}")
     tol = Tolerance()
+    tasks = []
+    for s in scenes:
+        for b in backends:
+            r = runs[b]
+            raw_bits = r.info.details.get("subTexelPrecisionBits") if r.info is not None else None
+            bits = int(raw_bits) if raw_bits is not None and str(raw_bits).isdigit() else None
+            for case, _ in executor.CASES[b]:
+                if (s.name, case) in r.frames:
+                    tasks.append((s, case, bits, r.frames[(s.name, case)]))
+    judged = _judge_all(tasks, refs, edges, tol)
     cases: list[dict[str, Any]] = []
     crosses: list[dict[str, Any]] = []
     images: dict[str, bytes] = {}
@@ -124,10 +192,6 @@ def run_validate(args: argparse.Namespace, config: Config) -> int:
         band = None
         for b in backends:
             r = runs[b]
-            bits = None
-            if r.info is not None:
-                raw_bits = r.info.details.get("subTexelPrecisionBits")
-                bits = int(raw_bits) if raw_bits is not None and str(raw_bits).isdigit() else None
             for case, _ in executor.CASES[b]:
                 key = (s.name, case)
                 entry: dict[str, Any] = {"scene": s.name, "backend": case, "images": {}}
@@ -148,37 +212,10 @@ def run_validate(args: argparse.Namespace, config: Config) -> int:
                         metrics={},
                     )
                 else:
-                    first, second = r.frames[key]
-                    post = s.name in edges
-                    j = judge(
-                        ref.rgba,
-                        edges.get(s.name, ref.primitive),
-                        s.clear_color,
-                        first,
-                        second,
-                        tol,
-                        bits,
-                        check_registration=not post,
-                        chain_gain=chain_gain(s),
-                    )
-                    band = j.band
-                    outputs[case] = first
-                    base = f"images/{s.name}/{case}"
-                    images[f"{base}.png"] = png_bytes(first)
-                    images[f"{base}-diff.png"] = png_bytes(heatmap(j.diff, FULL_SCALE_LSB))
-                    images[f"{base}-mask.png"] = png_bytes(error_mask(j.over, j.band, ref.coverage))
-                    entry.update(
-                        status=j.status,
-                        reasons=j.reasons,
-                        metrics=j.metrics,
-                        max_abs_error=j.metrics["max_abs_error"],
-                        mean_abs_error=j.metrics["mean_abs_error"],
-                        images={
-                            "frame": f"{base}.png",
-                            "diff": f"{base}-diff.png",
-                            "mask": f"{base}-mask.png",
-                        },
-                    )
+                    update, case_images, band = judged[key]
+                    outputs[case] = r.frames[key][0]
+                    images.update(case_images)
+                    entry.update(update)
                 executor.progress(
                     f"{s.name} {case}: {entry['status'].upper()}"
                     + (f" ({'; '.join(entry['reasons'])})" if entry["reasons"] else "")
