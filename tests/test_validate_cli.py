@@ -218,3 +218,33 @@ def test_validate_help_lists_options() -> None:
         "--allow-missing",
     ):
         assert opt in proc.stdout
+
+
+def test_github_annotations_and_sarif_for_failing_cases(tmp_path: Path) -> None:
+    env = {"LANTERN_OSMESA_LIBRARY": str(tmp_path / "libOSMesa-missing.so")}
+    sarif = tmp_path / "validate.sarif"
+    proc, _ = validate(
+        tmp_path / "r",
+        "lamp-face",
+        "--gl-context",
+        "osmesa",
+        "--format",
+        "github",
+        "--sarif",
+        str(sarif),
+        env=env,
+    )
+    assert proc.returncode == 2
+    technique_line = next(
+        i
+        for i, t in enumerate((ROOT / "hlsl" / "lamp.fx").read_text().splitlines(), 1)
+        if t.startswith("technique Lamp")
+    )
+    lines = [ln for ln in proc.stderr.splitlines() if ln.startswith("::error ")]
+    assert len(lines) == 2 and all(
+        f"file=hlsl/lamp.fx,line={technique_line}," in ln for ln in lines
+    ), lines
+    assert all("scene lamp-face could not run on gl" in ln for ln in lines)
+    doc = json.loads(sarif.read_text())
+    assert doc["version"] == "2.1.0"
+    assert {r["ruleId"] for r in doc["runs"][0]["results"]} == {"FX7002"}

@@ -11,6 +11,7 @@ Codes (``FXnnnn``):
   FX4xxx  glslang (HLSL to SPIR-V) and spirv-val
   FX5xxx  SPIRV-Cross and re-validation / linking of the emitted GLSL
   FX6xxx  scene files and validation set-up
+  FX7xxx  validation verdicts (a scene failing or unable to run on a backend)
   FX9xxx  tools: missing, crashed, timed out
 """
 

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import argparse
 import time
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -104,6 +105,39 @@ def _judge_all(
     finally:
         _JOB.clear()
     return {(t[0].name, t[1]): res for t, res in zip(tasks, results, strict=True)}
+
+
+def _technique_line(path: Path, technique: str) -> int:
+    """The line of ``technique <name>`` in an effect, so CI annotations land on the .fx."""
+    import re
+
+    try:
+        text = path.read_text(encoding="utf-8", errors="replace")
+    except OSError:
+        return 1
+    m = re.search(rf"^\s*technique\s+{re.escape(technique)}\b", text, re.M | re.I)
+    return text.count("\n", 0, m.start()) + 1 if m else 1
+
+
+def case_diagnostics(
+    scenes: list[Scene], cases: list[dict[str, Any]], config: Config
+) -> list[Diagnostic]:
+    """Failed and unavailable cases as diagnostics on the effect's technique line
+    (for --format github|json and --sarif)."""
+    from toolchain.diagnostics import Coord
+
+    by_name = {s.name: s for s in scenes}
+    out = []
+    for c in cases:
+        if c["status"] not in ("fail", "unavailable"):
+            continue
+        obj = by_name[c["scene"]].objects[0]
+        path = config.source / obj.effect
+        coord = Coord(display_path(path), _technique_line(path, obj.technique), 1)
+        what = "fails" if c["status"] == "fail" else "could not run"
+        message = f"scene {c['scene']} {what} on {c['backend']}: {'; '.join(c['reasons'])}"
+        out.append(Diagnostic(coord, message, "FX7001" if c["status"] == "fail" else "FX7002"))
+    return out
 
 
 def chain_gain(scene: Scene) -> float:
@@ -299,6 +333,11 @@ def run_validate(args: argparse.Namespace, config: Config) -> int:
         f"{summary['pass']} pass, {summary['warn']} warn, {summary['fail']} fail, "
         f"{summary['unavailable']} unavailable in {elapsed:.1f} s; report: {display_path(report_dir)}/index.html"
     )
+    fmt = getattr(args, "format", "text")
+    if fmt != "text" or getattr(args, "sarif", None) is not None:
+        from toolchain.cli import _emit
+
+        _emit(case_diagnostics(scenes, cases, config), fmt, getattr(args, "sarif", None))
     if summary["fail"]:
         return 1
     missing = [b for b, r in runs.items() if r.unavailable and b not in args.allow_missing]
