@@ -51,6 +51,7 @@ DIALECTS: dict[str, tuple[str, list[str], list[str]]] = {
     ),
 }
 STAGE_WORD = {"vert": "vertex", "frag": "pixel"}
+WRAPPER_FILE = "lantern-wrapper"  # the #line name of the generated entry wrapper
 _GLSLANG_ERR = re.compile(r"^ERROR: (?P<file>[^:]+):(?P<line>\d+): (?P<msg>.*)$")
 _GLSLANG_COL = re.compile(
     r"^(?P<file>[^(]+)\((?P<line>\d+)\): error at column (?P<col>\d+), (?P<msg>.*)$"
@@ -157,6 +158,7 @@ def _glslang_diagnostics(effect: Effect, p: PassModel, stage: str, text: str) ->
         if m:
             cols[(m.group("file"), int(m.group("line")))] = int(m.group("col"))
     diags: list[Diagnostic] = []
+    unplaced: list[Diagnostic] = []  # "0:0: ..." follow-ons without a position
     for line in text.splitlines():
         m = _GLSLANG_ERR.match(line.strip())
         if not m:
@@ -167,12 +169,16 @@ def _glslang_diagnostics(effect: Effect, p: PassModel, stage: str, text: str) ->
         msg = re.sub(r"\s+", " ", msg)
         if name in by_name:
             col = _token_column(texts[name], number, msg) or cols.get((name, number), 1)
-            coord = Coord(by_name[name], number, col)
-        else:  # inside the generated wrapper: blame the entry point
+            diags.append(Diagnostic(Coord(by_name[name], number, col), f"glslang: {msg}", "FX4001"))
+        elif name == WRAPPER_FILE:  # inside the generated wrapper: blame the entry point
             fn = p.stages[stage].entry
-            coord = fn.coord
-            msg = f"in the entry wrapper of {fn.name}: {msg}"
-        diags.append(Diagnostic(coord, f"glslang: {msg}", "FX4001"))
+            diags.append(
+                Diagnostic(fn.coord, f"glslang: in the entry wrapper of {fn.name}: {msg}", "FX4001")
+            )
+        else:  # glslang's own unnamed string: no source position
+            unplaced.append(Diagnostic(_stage_coord(p, stage), f"glslang: {msg}", "FX4001"))
+    if not diags:
+        diags = unplaced[:1]
     if not diags:
         first = next((ln for ln in text.splitlines() if ln.strip()), "no output")
         diags.append(

@@ -115,7 +115,7 @@ def _technique_line(path: Path, technique: str) -> int:
         text = path.read_text(encoding="utf-8", errors="replace")
     except OSError:
         return 1
-    m = re.search(rf"^\s*technique\s+{re.escape(technique)}\b", text, re.M | re.I)
+    m = re.search(rf"^[ \t]*technique[ \t]+{re.escape(technique)}\b", text, re.M | re.I)
     return text.count("\n", 0, m.start()) + 1 if m else 1
 
 
