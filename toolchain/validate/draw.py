@@ -366,9 +366,28 @@ def build_job(scene: Scene, gen: Generated) -> tuple[list[RenderPass], list[str]
     quad = geometry.quad()
     mats = camera_matrices(scene, None)
 
+    shared = {
+        "bloomThreshold": bl["threshold"],
+        "bloomIntensity": bl["bloom_intensity"],
+        "baseIntensity": bl["base_intensity"],
+        "bloomSaturation": bl["bloom_saturation"],
+        "baseSaturation": bl["base_saturation"],
+        "sampleOffsets": [0.0] * (2 * BLOOM_TAPS),
+        "sampleWeights": [0.0] * BLOOM_TAPS,
+    }
+
     def post(
-        technique: str, reference: str, uniforms: dict[str, Any], textures: dict[str, str]
-    ) -> DrawCall:
+        target: str,
+        size: tuple[int, int],
+        technique: str,
+        reference: str,
+        textures: dict[str, str],
+        taps: tuple[float, float] | None = None,
+    ) -> RenderPass:
+        """One full-screen bloom.fx pass; ``taps`` is the blur's texel step (x, y)."""
+        uniforms = dict(shared)
+        if taps is not None:
+            uniforms["sampleOffsets"], uniforms["sampleWeights"] = gaussian_taps(bl["sigma"], taps)
         d = binder.draw(
             _Binding(
                 "bloom.", BLOOM_EFFECT, technique, reference, quad, mats, uniforms, dict(textures)
@@ -376,81 +395,24 @@ def build_job(scene: Scene, gen: Generated) -> tuple[list[RenderPass], list[str]
         )
         if d is None:
             raise LanternError(binder.errors)
-        return d
+        d.width, d.height = size
+        return RenderPass(target, size[0], size[1], (0.0, 0.0, 0.0, 1.0), [d])
 
-    shared = {
-        "bloomThreshold": bl["threshold"],
-        "bloomIntensity": bl["bloom_intensity"],
-        "baseIntensity": bl["base_intensity"],
-        "bloomSaturation": bl["bloom_saturation"],
-        "baseSaturation": bl["base_saturation"],
-    }
-    zero_taps = {"sampleOffsets": [0.0] * (2 * BLOOM_TAPS), "sampleWeights": [0.0] * BLOOM_TAPS}
-    h_off, h_w = gaussian_taps(bl["sigma"], (1.0 / bw, 0.0))
-    v_off, v_w = gaussian_taps(bl["sigma"], (0.0, 1.0 / bh))
-    black = (0.0, 0.0, 0.0, 1.0)
+    small = (bw, bh)
     passes = [
         RenderPass("scene", w, h, scene.clear_color, draws),
-        RenderPass(
-            "bright",
-            bw,
-            bh,
-            black,
-            [
-                post(
-                    "BrightPass",
-                    "bloom_extract",
-                    {**shared, **zero_taps},
-                    {"sceneTexture": "scene"},
-                )
-            ],
-        ),
-        RenderPass(
-            "blur_h",
-            bw,
-            bh,
-            black,
-            [
-                post(
-                    "Blur",
-                    "bloom_blur",
-                    {**shared, "sampleOffsets": h_off, "sampleWeights": h_w},
-                    {"sourceTexture": "bright"},
-                )
-            ],
-        ),
-        RenderPass(
-            "blur_v",
-            bw,
-            bh,
-            black,
-            [
-                post(
-                    "Blur",
-                    "bloom_blur",
-                    {**shared, "sampleOffsets": v_off, "sampleWeights": v_w},
-                    {"sourceTexture": "blur_h"},
-                )
-            ],
-        ),
-        RenderPass(
+        post("bright", small, "BrightPass", "bloom_extract", {"sceneTexture": "scene"}),
+        post("blur_h", small, "Blur", "bloom_blur", {"sourceTexture": "bright"}, (1.0 / bw, 0.0)),
+        post("blur_v", small, "Blur", "bloom_blur", {"sourceTexture": "blur_h"}, (0.0, 1.0 / bh)),
+        post(
             "frame",
-            w,
-            h,
-            scene.clear_color,
-            [
-                post(
-                    "Combine",
-                    "bloom_combine",
-                    {**shared, **zero_taps},
-                    {"sceneTexture": "scene", "bloomTexture": "blur_v"},
-                )
-            ],
+            (w, h),
+            "Combine",
+            "bloom_combine",
+            {"sceneTexture": "scene", "bloomTexture": "blur_v"},
         ),
     ]
-    for rp in passes[1:]:
-        for d in rp.draws:
-            d.width, d.height = rp.width, rp.height
+    passes[-1].clear_color = scene.clear_color
     return passes, binder.warnings
 
 
