@@ -48,7 +48,7 @@ from toolchain.compile.spirv import BLOCK_INSTANCE_NAME, Member
 from toolchain.frontend import ast
 from toolchain.frontend.effect import Effect, annotation_values, render_value
 from toolchain.frontend.parser import TEXTURE_TYPES
-from toolchain.translate.semantics import components
+from toolchain.translate.semantics import block_member, components
 from toolchain.translate.unit import Unit
 
 SCHEMA = 1
@@ -108,7 +108,7 @@ def effect_entry(
     uniforms = []
     block_size = 0
     for u in effect.uniforms:
-        member = offsets.get(u.name)
+        member = offsets.get(block_member(u.name, u.type, u.array))
         row_major = "row_major" in u.modifiers
         size = _uniform_size(u.type, u.array, row_major)
         offset = member.offset if member else None

@@ -84,5 +84,6 @@ CONVENTIONS: dict[str, Any] = {
     "vertex_color_clamp": "COLORn outputs of vs_1_1..vs_2_x are saturated, as D3D9 does",
     "numeric_parameters": "bool, int, uint, half and double parameters are stored as float32 "
     "of the same shape (D3D9's float constant registers): write 1.0 / 0.0 for a bool, "
-    "float(n) for an int",
+    "float(n) for an int; a bool or int scalar or vector is the block member "
+    "lantern_<name> (the shader code reads it converted to its HLSL type)",
 }

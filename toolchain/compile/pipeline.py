@@ -322,9 +322,33 @@ def _revalidate(
     result = _tool(effect, t, p, "vert", "glslangValidator", [*flags, "-l", *extra, *names], folder)
     if result.returncode != 0:
         lines = [ln.strip() for ln in (result.stdout + result.stderr).splitlines() if "ERROR" in ln]
+        first = lines[0] if lines else "link failed"
+        found = re.search(r"shader\.(vert|frag)\b", first)
+        if found:  # one stage's source: name that stage
+            stage = found.group(1)
+            where = _where(effect, t, p, stage)
+        else:  # the link of the two
+            stage = "vert"
+            where = f"{_where(effect, t, p, 'vert')} and its pixel stage"
+        hint = next((h for pattern, h in _HINTS.get(dialect, []) if re.search(pattern, first)), "")
         raise LanternError.at(
-            _stage_coord(p, "vert"),
-            f"glslang rejects the {label} of {_where(effect, t, p, 'vert')} "
-            f"and its pixel stage: {lines[0] if lines else 'link failed'}",
+            _stage_coord(p, stage),
+            f"glslang rejects the {label} of {where}: {first}{hint}",
             "FX5002",
         )
+
+
+# Limits of a target that an effect can hit, and what to do about them.
+_HINTS: dict[str, list[tuple[str, str]]] = {
+    "100es": [
+        (
+            r"GL_EXT_draw_buffers|gl_FragData.*index",
+            " (GLSL ES 100 has one render target: a pixel shader for it writes only COLOR0)",
+        ),
+        (
+            r"'mat[234]x[234]'",
+            " (GLSL ES 100 has no non-square matrices: use float4x4 / float3x3 parameters "
+            "and locals)",
+        ),
+    ],
+}

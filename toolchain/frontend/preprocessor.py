@@ -374,7 +374,7 @@ class Preprocessor:
             b = body[k]
             if b.text == "#" and k + 1 < len(body) and body[k + 1].text in index:
                 arg = actuals[index[body[k + 1].text]]
-                text = " ".join(t.text for t in arg).replace("\\", "\\\\").replace('"', '\\"')
+                text = _spelling(arg).replace("\\", "\\\\").replace('"', '\\"')
                 result.append(Token(STRING, f'"{text}"', at, hide=hide))
                 k += 2
                 continue
@@ -415,6 +415,19 @@ class Preprocessor:
         if not expanded:
             raise LanternError.at(at.coord, f"#{at.text} needs an expression", "FX1115")
         return _IfExpr(expanded, at).value() != 0
+
+
+def _spelling(tokens: list[Token]) -> str:
+    """Tokens as written, for ``#x``: one space where the source had whitespace."""
+    parts: list[str] = []
+    for k, t in enumerate(tokens):
+        if k:
+            a, b = tokens[k - 1].coord, t.coord
+            glued = (a.file, a.line, a.col + len(tokens[k - 1].text)) == (b.file, b.line, b.col)
+            if not glued:
+                parts.append(" ")
+        parts.append(t.text)
+    return "".join(parts)
 
 
 def _coord(value: object) -> Coord:

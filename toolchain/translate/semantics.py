@@ -92,4 +92,19 @@ def storage_type(type_name: str) -> str:
     return f"float{m.group(1) or ''}" if m else type_name
 
 
+_INTEGER = re.compile(r"^(?:bool|int|uint|dword|min16int|min16uint)[1-4]?$")
+
+
+def block_member(name: str, type_name: str, array: list[int] | None = None) -> str:
+    """The uniform block member that stores a parameter.
+
+    An integer or bool scalar or vector parameter is stored as float (see
+    ``storage_type``) under ``lantern_<name>``, and the code reads it through
+    ``static const <type> <name> = (<type>)lantern_<name>;``: it keeps its HLSL
+    type (``colors[which]`` indexes with an int, not a float, which legacy GLSL
+    could not express), and a local of the same name still shadows it.  Arrays
+    keep their name and the float type."""
+    return f"lantern_{name}" if _INTEGER.match(type_name) and not array else name
+
+
 SWIZZLE = ["", "x", "xy", "xyz", "xyzw"]

@@ -14,8 +14,8 @@ What the unit changes relative to the effect, and why:
   ``float`` of the same shape, as Direct3D 9 keeps them in its float constant
   registers: the std140 block then has one element type, which the flattened
   ``vec4`` register array of GLSL 120 / ES 100 requires, and the application
-  writes float32 for every parameter.  The code reads them with HLSL's
-  implicit conversions.
+  writes float32 for every parameter.  Integer and bool scalars and vectors
+  are read through a ``static const`` of their own type (``block_member``).
 * Every sampler gets an explicit register and Vulkan binding (1 + register;
   binding 0 is the uniform block).
 * The original code is re-emitted from the preprocessed tokens under
@@ -39,7 +39,7 @@ from toolchain.frontend import ast
 from toolchain.frontend.effect import Effect, PassModel, TechniqueModel
 from toolchain.frontend.lexer import Token
 from toolchain.translate import wrapper as wrap
-from toolchain.translate.semantics import storage_type
+from toolchain.translate.semantics import block_member, storage_type
 
 
 @dataclass
@@ -92,6 +92,7 @@ def translate_pass(
                 profile=st.profile,
                 entry=st.entry.name,
                 uniforms=_uniform_decls(effect),
+                aliases=_aliases(effect),
                 samplers=[
                     {
                         "line": s.coord.line,
@@ -128,7 +129,7 @@ def _uniform_decls(effect: Effect) -> list[dict[str, object]]:
         mods = [m for m in v.modifiers if m not in _DROP]
         dims = "".join(f"[{n}]" for n in v.array)
         type_ = storage_type(v.type.name)
-        decl = " ".join([*mods, type_, v.name]) + dims
+        decl = " ".join([*mods, type_, block_member(v.name, v.type.name, v.array)]) + dims
         shape = std140_shape(type_, v.array, "row_major" in v.modifiers)
         if offset is not None and shape is not None:
             align, size = shape
@@ -138,6 +139,23 @@ def _uniform_decls(effect: Effect) -> list[dict[str, object]]:
         else:
             offset = None  # a type of unknown size: glslang places the rest
         out.append({"line": v.coord.line, "file": _unit_name(effect, v.coord.file), "decl": decl})
+    return out
+
+
+def _aliases(effect: Effect) -> list[dict[str, object]]:
+    """``static const int n = (int)lantern_n;`` for each parameter ``block_member`` renames."""
+    out: list[dict[str, object]] = []
+    for u in effect.uniforms:
+        member = block_member(u.name, u.type, u.array)
+        if member != u.name:
+            v = u.decl
+            out.append(
+                {
+                    "line": v.coord.line,
+                    "file": _unit_name(effect, v.coord.file),
+                    "decl": f"static const {u.type} {u.name} = ({u.type}){member};",
+                }
+            )
     return out
 
 

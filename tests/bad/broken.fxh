@@ -1,0 +1,3 @@
+// Part of the include_error case.
+float4 tint
+float4 other;

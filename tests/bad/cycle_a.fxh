@@ -1,0 +1,2 @@
+// Part of the include_cycle case.
+#include "cycle_b.fxh"

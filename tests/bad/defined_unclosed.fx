@@ -1,0 +1,3 @@
+#if defined(USE_FOG
+float4 fogColor;
+#endif

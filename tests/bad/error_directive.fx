@@ -1,0 +1,4 @@
+#define QUALITY 3
+#if QUALITY > 2
+#error QUALITY 3 needs Shader Model 3
+#endif

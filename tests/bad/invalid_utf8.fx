@@ -1,0 +1,2 @@
+// cafÃ© is fine, but
+float4 tint; // ÿ is not UTF-8

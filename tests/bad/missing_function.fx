@@ -1,0 +1,10 @@
+float4 VS(float4 p : POSITION) : POSITION { return p; }
+
+technique T
+{
+    pass P
+    {
+        VertexShader = compile vs_2_0 VS();
+        PixelShader = compile ps_2_0 MissingPS();
+    }
+}

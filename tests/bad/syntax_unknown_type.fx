@@ -1,0 +1,2 @@
+// fxc has no 'vec4'.
+vec4 tint;

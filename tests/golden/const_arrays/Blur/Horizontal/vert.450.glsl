@@ -1,0 +1,12 @@
+#version 450
+
+layout(location = 0) in vec4 a_POSITION0;
+layout(location = 8) in vec2 a_TEXCOORD0;
+layout(location = 0) out vec2 v_TEXCOORD0;
+
+void main()
+{
+    gl_Position = a_POSITION0;
+    v_TEXCOORD0 = a_TEXCOORD0;
+}
+

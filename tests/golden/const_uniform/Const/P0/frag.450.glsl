@@ -1,0 +1,17 @@
+#version 450
+
+layout(set = 0, binding = 0, std140) uniform Globals
+{
+    layout(row_major) mat4 worldViewProj;
+    vec4 highlight;
+    float exposure;
+    vec3 shadowTint;
+} globals;
+
+layout(location = 0) out vec4 o_COLOR0;
+
+void main()
+{
+    o_COLOR0 = vec4(((globals.highlight.xyz * globals.exposure) * 0.5) + globals.shadowTint, globals.highlight.w);
+}
+

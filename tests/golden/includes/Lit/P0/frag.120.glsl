@@ -1,0 +1,14 @@
+#version 120
+#ifdef GL_ARB_shading_language_420pack
+#extension GL_ARB_shading_language_420pack : require
+#endif
+
+uniform vec4 Globals[10];
+varying vec2 v_TEXCOORD0;
+varying vec3 v_TEXCOORD1;
+
+void main()
+{
+    gl_FragData[0] = (Globals[9] * clamp(dot(normalize(v_TEXCOORD1), -Globals[8].xyz), 0.0, 1.0)) * vec4(v_TEXCOORD0, 1.0, 1.0);
+}
+

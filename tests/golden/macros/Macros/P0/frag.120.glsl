@@ -1,0 +1,16 @@
+#version 120
+#ifdef GL_ARB_shading_language_420pack
+#extension GL_ARB_shading_language_420pack : require
+#endif
+
+uniform vec4 Globals[6];
+varying vec2 v_TEXCOORD0;
+
+void main()
+{
+    float _119 = ((v_TEXCOORD0.x + v_TEXCOORD0.y) * (v_TEXCOORD0.x + v_TEXCOORD0.y)) * Globals[5].x;
+    vec4 _128 = mix(Globals[4], vec4(_119, _119, _119, 1.0), vec4(0.25));
+    _128.w = 1.0;
+    gl_FragData[0] = _128;
+}
+

@@ -1,0 +1,33 @@
+#version 330
+#ifdef GL_ARB_shading_language_420pack
+#extension GL_ARB_shading_language_420pack : require
+#endif
+
+layout(binding = 0, std140) uniform Globals
+{
+    layout(row_major) mat4 worldViewProj;
+    float lantern_useTint;
+    float lantern_bandCount;
+    vec3 tint;
+    vec2 lantern_gridSize;
+    vec4 palette[4];
+} globals;
+
+layout(location = 0) in vec4 a_POSITION0;
+layout(location = 2) in vec3 a_NORMAL0;
+layout(location = 8) in vec2 a_TEXCOORD0;
+out vec3 v_TEXCOORD0;
+out vec2 v_TEXCOORD1;
+ivec2 gridSize;
+
+mat4 spvWorkaroundRowMajor(mat4 wrap) { return wrap; }
+
+void main()
+{
+    gridSize = ivec2(globals.lantern_gridSize);
+    gl_Position = spvWorkaroundRowMajor(globals.worldViewProj) * a_POSITION0;
+    v_TEXCOORD0 = a_NORMAL0;
+    v_TEXCOORD1 = a_TEXCOORD0 * vec2(gridSize);
+    gl_Position.z = 2.0 * gl_Position.z - gl_Position.w;
+}
+

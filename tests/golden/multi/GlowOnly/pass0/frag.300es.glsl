@@ -1,0 +1,20 @@
+#version 300 es
+precision mediump float;
+precision highp int;
+
+layout(std140) uniform Globals
+{
+    layout(row_major) highp mat4 worldViewProj;
+    highp vec4 tint;
+    highp float glow;
+    highp float lantern_passCount;
+} globals;
+
+in highp vec2 v_TEXCOORD0;
+layout(location = 0) out highp vec4 o_COLOR0;
+
+void main()
+{
+    o_COLOR0 = vec4((globals.tint.xyz * globals.glow) * v_TEXCOORD0.x, globals.tint.w);
+}
+

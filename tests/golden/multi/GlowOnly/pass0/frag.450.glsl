@@ -1,0 +1,18 @@
+#version 450
+
+layout(set = 0, binding = 0, std140) uniform Globals
+{
+    layout(row_major) mat4 worldViewProj;
+    vec4 tint;
+    float glow;
+    float lantern_passCount;
+} globals;
+
+layout(location = 0) in vec2 v_TEXCOORD0;
+layout(location = 0) out vec4 o_COLOR0;
+
+void main()
+{
+    o_COLOR0 = vec4((globals.tint.xyz * globals.glow) * v_TEXCOORD0.x, globals.tint.w);
+}
+

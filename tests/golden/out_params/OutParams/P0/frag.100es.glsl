@@ -1,0 +1,13 @@
+#version 100
+precision mediump float;
+precision highp int;
+
+uniform highp vec4 Globals[5];
+varying highp vec3 v_TEXCOORD0;
+varying highp vec4 v_COLOR0;
+
+void main()
+{
+    gl_FragData[0] = (v_COLOR0 * Globals[4]) * clamp(v_TEXCOORD0.z, 0.0, 1.0);
+}
+

@@ -1,0 +1,17 @@
+#version 450
+
+layout(set = 0, binding = 0, std140) uniform Globals
+{
+    layout(row_major) mat4 worldViewProj;
+    vec4 tint;
+} globals;
+
+layout(location = 0) in vec3 v_TEXCOORD0;
+layout(location = 10) in vec4 v_COLOR0;
+layout(location = 0) out vec4 o_COLOR0;
+
+void main()
+{
+    o_COLOR0 = (v_COLOR0 * globals.tint) * clamp(v_TEXCOORD0.z, 0.0, 1.0);
+}
+

@@ -1,0 +1,26 @@
+#version 330
+#ifdef GL_ARB_shading_language_420pack
+#extension GL_ARB_shading_language_420pack : require
+#endif
+
+layout(binding = 0, std140) uniform Globals
+{
+    layout(row_major) mat4 worldViewProj;
+    vec4 tint;
+} globals;
+
+layout(location = 0) in vec4 a_POSITION0;
+layout(location = 2) in vec3 a_NORMAL0;
+out vec3 v_TEXCOORD0;
+out vec4 v_COLOR0;
+
+mat4 spvWorkaroundRowMajor(mat4 wrap) { return wrap; }
+
+void main()
+{
+    gl_Position = spvWorkaroundRowMajor(globals.worldViewProj) * a_POSITION0;
+    v_TEXCOORD0 = a_NORMAL0;
+    v_COLOR0 = clamp(vec4((a_NORMAL0 * 0.5) + vec3(0.5), 1.0), vec4(0.0), vec4(1.0));
+    gl_Position.z = 2.0 * gl_Position.z - gl_Position.w;
+}
+

@@ -1,0 +1,24 @@
+#version 450
+
+layout(set = 0, binding = 0, std140) uniform Globals
+{
+    layout(row_major) mat4 worldViewProj;
+    vec4 fogColor;
+    float fogDensity;
+    vec4 ambient;
+    vec4 unregistered;
+} globals;
+
+layout(set = 0, binding = 4) uniform sampler2D baseSampler;
+layout(set = 0, binding = 2) uniform sampler2D maskSampler;
+layout(set = 0, binding = 1) uniform sampler2D freeSampler;
+
+layout(location = 0) in vec2 v_TEXCOORD0;
+layout(location = 1) in float v_TEXCOORD1;
+layout(location = 0) out vec4 o_COLOR0;
+
+void main()
+{
+    o_COLOR0 = mix(globals.fogColor, fma(texture(freeSampler, v_TEXCOORD0), globals.ambient, texture(baseSampler, v_TEXCOORD0) * texture(maskSampler, v_TEXCOORD0).w) + globals.unregistered, vec4(clamp(v_TEXCOORD1, 0.0, 1.0)));
+}
+

@@ -1,0 +1,17 @@
+#version 100
+
+uniform vec4 Globals[8];
+attribute vec4 a_POSITION0;
+attribute vec2 a_TEXCOORD0;
+varying vec2 v_TEXCOORD0;
+varying float v_TEXCOORD1;
+
+void main()
+{
+    vec4 _134 = a_POSITION0 * mat4(Globals[0], Globals[1], Globals[2], Globals[3]);
+    gl_Position = _134;
+    v_TEXCOORD0 = a_TEXCOORD0;
+    v_TEXCOORD1 = exp((-Globals[5].x) * _134.z);
+    gl_Position.z = 2.0 * gl_Position.z - gl_Position.w;
+}
+

@@ -1,0 +1,43 @@
+#version 300 es
+
+layout(std140) uniform Globals
+{
+    mat4 worldViewProj;
+    layout(row_major) mat4 world;
+    mat4 bones[4];
+    layout(row_major) mat3 normalMatrix;
+    layout(row_major) mat4 viewMatrix;
+    vec4 lightDir;
+} globals;
+
+layout(location = 0) in vec4 a_POSITION0;
+layout(location = 2) in vec3 a_NORMAL0;
+layout(location = 1) in vec4 a_BLENDWEIGHT0;
+layout(location = 5) in vec4 a_BLENDINDICES0;
+out vec3 v_TEXCOORD0;
+out vec4 v_TEXCOORD1;
+
+highp mat4 spvWorkaroundRowMajor(highp mat4 wrap) { return wrap; }
+mediump mat4 spvWorkaroundRowMajorMP(mediump mat4 wrap) { return wrap; }
+highp mat3 spvWorkaroundRowMajor(highp mat3 wrap) { return wrap; }
+mediump mat3 spvWorkaroundRowMajorMP(mediump mat3 wrap) { return wrap; }
+
+void main()
+{
+    vec4 _276 = a_BLENDWEIGHT0;
+    vec4 _277 = a_BLENDINDICES0;
+    vec3 _285;
+    _285 = vec3(0.0);
+    for (int _284 = 0; _284 < 4; )
+    {
+        _285 += ((spvWorkaroundRowMajor(globals.bones[int(_277[_284])]) * a_POSITION0).xyz * _276[_284]);
+        _284++;
+        continue;
+    }
+    vec4 _221 = vec4(_285, 1.0);
+    gl_Position = spvWorkaroundRowMajor(globals.worldViewProj) * _221;
+    v_TEXCOORD0 = spvWorkaroundRowMajor(globals.normalMatrix) * a_NORMAL0;
+    v_TEXCOORD1 = spvWorkaroundRowMajor(globals.viewMatrix) * (spvWorkaroundRowMajor(globals.world) * _221);
+    gl_Position.z = 2.0 * gl_Position.z - gl_Position.w;
+}
+

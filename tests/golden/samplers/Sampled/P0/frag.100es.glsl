@@ -1,0 +1,20 @@
+#version 100
+precision mediump float;
+precision highp int;
+
+uniform highp sampler2D diffuseSampler;
+uniform highp sampler2D detailSampler;
+uniform highp sampler2D normalSampler;
+uniform highp samplerCube environmentSampler;
+uniform highp sampler2D lookupSampler;
+
+varying highp vec2 v_TEXCOORD0;
+varying highp vec3 v_TEXCOORD1;
+varying highp vec3 v_TEXCOORD2;
+
+void main()
+{
+    highp vec4 _170 = texture2D(diffuseSampler, v_TEXCOORD0);
+    gl_FragData[0] = (_170 * texture2D(detailSampler, v_TEXCOORD0 * 8.0) + (textureCube(environmentSampler, reflect(normalize(v_TEXCOORD2), normalize((v_TEXCOORD1 + (texture2D(normalSampler, v_TEXCOORD0).xyz * 2.0)) - vec3(1.0)))) * 0.25)) + (texture2D(lookupSampler, vec2(_170.x, 0.5)) * 0.100000001490116119384765625);
+}
+

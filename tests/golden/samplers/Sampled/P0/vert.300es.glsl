@@ -1,0 +1,27 @@
+#version 300 es
+
+layout(std140) uniform Globals
+{
+    layout(row_major) mat4 worldViewProj;
+    vec3 eyePosition;
+} globals;
+
+layout(location = 0) in vec4 a_POSITION0;
+layout(location = 2) in vec3 a_NORMAL0;
+layout(location = 8) in vec2 a_TEXCOORD0;
+out vec2 v_TEXCOORD0;
+out vec3 v_TEXCOORD1;
+out vec3 v_TEXCOORD2;
+
+highp mat4 spvWorkaroundRowMajor(highp mat4 wrap) { return wrap; }
+mediump mat4 spvWorkaroundRowMajorMP(mediump mat4 wrap) { return wrap; }
+
+void main()
+{
+    gl_Position = spvWorkaroundRowMajor(globals.worldViewProj) * a_POSITION0;
+    v_TEXCOORD0 = a_TEXCOORD0;
+    v_TEXCOORD1 = a_NORMAL0;
+    v_TEXCOORD2 = a_POSITION0.xyz - globals.eyePosition;
+    gl_Position.z = 2.0 * gl_Position.z - gl_Position.w;
+}
+

@@ -1,0 +1,10 @@
+#version 100
+precision mediump float;
+precision highp int;
+
+uniform highp vec4 Globals[1];
+void main()
+{
+    gl_FragData[0] = vec4(Globals[0].xy, 0.0, 1.0);
+}
+

@@ -1,0 +1,14 @@
+#version 450
+
+layout(set = 0, binding = 0, std140) uniform Globals
+{
+    vec2 scroll;
+} globals;
+
+layout(location = 0) out vec4 o_COLOR0;
+
+void main()
+{
+    o_COLOR0 = vec4(globals.scroll, 0.0, 1.0);
+}
+

@@ -1,0 +1,10 @@
+#version 100
+
+attribute vec4 a_POSITION0;
+
+void main()
+{
+    gl_Position = a_POSITION0;
+    gl_Position.z = 2.0 * gl_Position.z - gl_Position.w;
+}
+

@@ -1,0 +1,14 @@
+#version 100
+precision mediump float;
+precision highp int;
+
+uniform highp sampler2D baseSampler;
+
+varying highp vec4 v_COLOR0;
+varying highp vec2 v_TEXCOORD0;
+
+void main()
+{
+    gl_FragData[0] = texture2D(baseSampler, v_TEXCOORD0) * v_COLOR0;
+}
+

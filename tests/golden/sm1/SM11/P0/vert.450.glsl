@@ -1,0 +1,21 @@
+#version 450
+
+layout(set = 0, binding = 0, std140) uniform Globals
+{
+    layout(row_major) mat4 worldViewProj;
+    vec4 materialColor;
+} globals;
+
+layout(location = 0) in vec4 a_POSITION0;
+layout(location = 3) in vec4 a_COLOR0;
+layout(location = 8) in vec2 a_TEXCOORD0;
+layout(location = 10) out vec4 v_COLOR0;
+layout(location = 0) out vec2 v_TEXCOORD0;
+
+void main()
+{
+    gl_Position = globals.worldViewProj * a_POSITION0;
+    v_COLOR0 = clamp(a_COLOR0 * globals.materialColor, vec4(0.0), vec4(1.0));
+    v_TEXCOORD0 = a_TEXCOORD0;
+}
+

@@ -1,0 +1,17 @@
+#version 330
+#ifdef GL_ARB_shading_language_420pack
+#extension GL_ARB_shading_language_420pack : require
+#endif
+
+layout(binding = 1) uniform sampler2D baseSampler;
+
+in vec4 v_COLOR0;
+in vec2 v_TEXCOORD0;
+layout(location = 0) out vec4 o_COLOR0;
+
+void main()
+{
+    vec4 _102 = texture(baseSampler, v_TEXCOORD0);
+    o_COLOR0 = mix(v_COLOR0, _102, vec4(_102.w));
+}
+

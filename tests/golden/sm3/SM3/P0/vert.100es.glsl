@@ -1,0 +1,22 @@
+#version 100
+
+uniform vec4 Globals[13];
+uniform highp sampler2D heightSampler;
+
+attribute vec4 a_POSITION0;
+attribute vec3 a_NORMAL0;
+attribute vec2 a_TEXCOORD0;
+varying vec3 v_TEXCOORD0;
+varying vec3 v_TEXCOORD1;
+varying vec2 v_TEXCOORD2;
+
+void main()
+{
+    vec4 _223 = a_POSITION0 + vec4((a_NORMAL0 * texture2DLod(heightSampler, a_TEXCOORD0, 0.0).x) * Globals[12].y, 0.0);
+    gl_Position = _223 * mat4(Globals[0], Globals[1], Globals[2], Globals[3]);
+    v_TEXCOORD0 = _223.xyz;
+    v_TEXCOORD1 = a_NORMAL0;
+    v_TEXCOORD2 = a_TEXCOORD0;
+    gl_Position.z = 2.0 * gl_Position.z - gl_Position.w;
+}
+

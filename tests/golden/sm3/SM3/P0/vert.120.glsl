@@ -1,0 +1,26 @@
+#version 120
+#extension GL_ARB_shader_texture_lod : enable
+#ifdef GL_ARB_shading_language_420pack
+#extension GL_ARB_shading_language_420pack : require
+#endif
+
+uniform vec4 Globals[13];
+uniform sampler2D heightSampler;
+
+attribute vec4 a_POSITION0;
+attribute vec3 a_NORMAL0;
+attribute vec2 a_TEXCOORD0;
+varying vec3 v_TEXCOORD0;
+varying vec3 v_TEXCOORD1;
+varying vec2 v_TEXCOORD2;
+
+void main()
+{
+    vec4 _223 = a_POSITION0 + vec4((a_NORMAL0 * texture2DLod(heightSampler, a_TEXCOORD0, 0.0).x) * Globals[12].y, 0.0);
+    gl_Position = _223 * mat4(Globals[0], Globals[1], Globals[2], Globals[3]);
+    v_TEXCOORD0 = _223.xyz;
+    v_TEXCOORD1 = a_NORMAL0;
+    v_TEXCOORD2 = a_TEXCOORD0;
+    gl_Position.z = 2.0 * gl_Position.z - gl_Position.w;
+}
+

@@ -1,0 +1,35 @@
+#version 330
+#ifdef GL_ARB_shading_language_420pack
+#extension GL_ARB_shading_language_420pack : require
+#endif
+
+layout(binding = 0, std140) uniform Globals
+{
+    layout(row_major) mat4 worldViewProj;
+    vec4 lightPositions[4];
+    vec4 lightColors[4];
+    float lantern_lightCount;
+    float heightScale;
+} globals;
+
+layout(binding = 1) uniform sampler2D heightSampler;
+
+layout(location = 0) in vec4 a_POSITION0;
+layout(location = 2) in vec3 a_NORMAL0;
+layout(location = 8) in vec2 a_TEXCOORD0;
+out vec3 v_TEXCOORD0;
+out vec3 v_TEXCOORD1;
+out vec2 v_TEXCOORD2;
+
+mat4 spvWorkaroundRowMajor(mat4 wrap) { return wrap; }
+
+void main()
+{
+    vec4 _223 = a_POSITION0 + vec4((a_NORMAL0 * textureLod(heightSampler, a_TEXCOORD0, 0.0).x) * globals.heightScale, 0.0);
+    gl_Position = spvWorkaroundRowMajor(globals.worldViewProj) * _223;
+    v_TEXCOORD0 = _223.xyz;
+    v_TEXCOORD1 = a_NORMAL0;
+    v_TEXCOORD2 = a_TEXCOORD0;
+    gl_Position.z = 2.0 * gl_Position.z - gl_Position.w;
+}
+

@@ -1,0 +1,13 @@
+#version 120
+#ifdef GL_ARB_shading_language_420pack
+#extension GL_ARB_shading_language_420pack : require
+#endif
+
+uniform vec4 Globals[5];
+varying vec3 v_TEXCOORD0;
+
+void main()
+{
+    gl_FragData[0] = Globals[4] * (floor(pow(clamp(normalize(v_TEXCOORD0).y, 0.0, 1.0), 2.0) * 3.0) * 0.3333333432674407958984375);
+}
+

@@ -1,0 +1,19 @@
+#version 330
+#ifdef GL_ARB_shading_language_420pack
+#extension GL_ARB_shading_language_420pack : require
+#endif
+
+layout(binding = 0, std140) uniform Globals
+{
+    layout(row_major) mat4 worldViewProj;
+    vec4 baseColor;
+} globals;
+
+in vec3 v_TEXCOORD0;
+layout(location = 0) out vec4 o_COLOR0;
+
+void main()
+{
+    o_COLOR0 = globals.baseColor * (floor(pow(clamp(normalize(v_TEXCOORD0).y, 0.0, 1.0), 2.0) * 3.0) * 0.3333333432674407958984375);
+}
+

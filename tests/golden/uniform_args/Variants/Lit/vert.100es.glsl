@@ -1,0 +1,16 @@
+#version 100
+
+vec3 _157;
+
+uniform vec4 Globals[5];
+attribute vec4 a_POSITION0;
+attribute vec3 a_NORMAL0;
+varying vec3 v_TEXCOORD0;
+
+void main()
+{
+    gl_Position = a_POSITION0 * mat4(Globals[0], Globals[1], Globals[2], Globals[3]);
+    v_TEXCOORD0 = vec3(a_NORMAL0.x, a_NORMAL0.y, a_NORMAL0.z);
+    gl_Position.z = 2.0 * gl_Position.z - gl_Position.w;
+}
+

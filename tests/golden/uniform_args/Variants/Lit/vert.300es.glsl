@@ -1,0 +1,24 @@
+#version 300 es
+
+vec3 _157;
+
+layout(std140) uniform Globals
+{
+    layout(row_major) mat4 worldViewProj;
+    vec4 baseColor;
+} globals;
+
+layout(location = 0) in vec4 a_POSITION0;
+layout(location = 2) in vec3 a_NORMAL0;
+out vec3 v_TEXCOORD0;
+
+highp mat4 spvWorkaroundRowMajor(highp mat4 wrap) { return wrap; }
+mediump mat4 spvWorkaroundRowMajorMP(mediump mat4 wrap) { return wrap; }
+
+void main()
+{
+    gl_Position = spvWorkaroundRowMajor(globals.worldViewProj) * a_POSITION0;
+    v_TEXCOORD0 = vec3(a_NORMAL0.x, a_NORMAL0.y, a_NORMAL0.z);
+    gl_Position.z = 2.0 * gl_Position.z - gl_Position.w;
+}
+

@@ -1,0 +1,16 @@
+#version 450
+
+layout(set = 0, binding = 0, std140) uniform Globals
+{
+    layout(row_major) mat4 worldViewProj;
+    vec4 baseColor;
+} globals;
+
+layout(location = 0) out vec4 o_COLOR0;
+
+void main()
+{
+    float _111 = floor(8.0);
+    o_COLOR0 = globals.baseColor * (_111 * 0.125);
+}
+

@@ -1,0 +1,371 @@
+"""``lantern build`` / ``check`` / ``compile`` as a build system, through the real CLI.
+
+Determinism (fresh builds, another working directory, ``--jobs``), staleness
+(stale, missing and extra files by path; an edited include), the no-op build,
+concurrent builds of one folder, the ``--format github|json`` outputs and the
+``[tool.lantern]`` settings.
+"""
+
+from __future__ import annotations
+
+import json
+import shutil
+import stat
+import subprocess
+from collections.abc import Callable
+from concurrent.futures import ThreadPoolExecutor
+from pathlib import Path
+
+import pytest
+
+RunLantern = Callable[..., "subprocess.CompletedProcess[str]"]
+CORPUS = Path(__file__).resolve().parent / "corpus"
+EXTRA_EFFECTS = ("includes.fx", "OddCase.Fx")
+
+
+def tree(folder: Path) -> dict[str, bytes]:
+    return {
+        p.relative_to(folder).as_posix(): p.read_bytes()
+        for p in sorted(folder.rglob("*"))
+        if p.is_file()
+    }
+
+
+def add_effects(project: Path) -> None:
+    """Effects with includes and with an odd-case suffix, not built yet."""
+    shaders = project / "shaders"
+    for name in EXTRA_EFFECTS:
+        shutil.copyfile(CORPUS / name, shaders / name)
+    shutil.copytree(CORPUS / "inc", shaders / "inc")
+
+
+def ok(result: subprocess.CompletedProcess[str]) -> subprocess.CompletedProcess[str]:
+    assert "Traceback" not in result.stderr, result.stderr
+    assert result.returncode == 0, f"exit {result.returncode}\n{result.stdout}{result.stderr}"
+    return result
+
+
+def summary(result: subprocess.CompletedProcess[str]) -> str:
+    return result.stderr.splitlines()[0]
+
+
+# -- determinism --------------------------------------------------------------
+
+
+def test_fresh_builds_are_byte_identical(
+    lantern_project: Path, lantern_cli: RunLantern, tmp_path: Path
+) -> None:
+    add_effects(lantern_project)
+    shutil.rmtree(lantern_project / "out")
+    other = tmp_path / "second"
+    shutil.copytree(lantern_project, other)
+    with ThreadPoolExecutor(2) as pool:
+        # The second build runs from a subfolder: the project is found upwards.
+        first, second = pool.map(
+            lambda args: lantern_cli(["build"], args),
+            [lantern_project, other / "shaders" / "inc"],
+        )
+    assert summary(ok(first)).startswith("lantern: 3 effect(s), 3 compiled, out/ ")
+    ok(second)
+    a, b = tree(lantern_project / "out"), tree(other / "out")
+    assert sorted(a) == sorted(b)
+    assert [p for p in a if a[p] != b[p]] == []
+    passes = 4  # good 1, includes 1, OddCase 2
+    assert len(a) == 1 + passes * 2 * 7  # the manifest; per stage hlsl, spv and 5 GLSL
+
+
+def test_build_from_another_directory_and_compile_agree(
+    lantern_project: Path, lantern_cli: RunLantern, tmp_path: Path
+) -> None:
+    add_effects(lantern_project)
+    ok(lantern_cli(["build"], lantern_project))
+    built = tree(lantern_project / "out")
+    elsewhere = tmp_path / "elsewhere"
+    elsewhere.mkdir()
+    shaders = lantern_project / "shaders"
+    result = ok(lantern_cli(["compile", str(shaders / "includes.fx"), "--out", "one"], elsewhere))
+    assert "compiled into one/" in result.stderr
+    single = tree(elsewhere / "one")
+    effect_files = {p: d for p, d in single.items() if p != "manifest.json"}
+    assert effect_files and all(p.startswith("includes/") for p in effect_files)
+    assert effect_files == {p: d for p, d in built.items() if p.startswith("includes/")}
+    entry = json.loads(single["manifest.json"])["effects"]["includes"]
+    assert entry == json.loads(built["manifest.json"])["effects"]["includes"]
+
+
+def test_jobs_one_and_two_agree(
+    lantern_project: Path, lantern_cli: RunLantern, tmp_path: Path
+) -> None:
+    add_effects(lantern_project)
+    shutil.rmtree(lantern_project / "out")
+    parallel = tmp_path / "parallel"
+    shutil.copytree(lantern_project, parallel)
+    with ThreadPoolExecutor(2) as pool:
+        runs = list(
+            pool.map(
+                lambda job: lantern_cli(job[1], job[0]),
+                [(lantern_project, ["build", "--jobs", "1"]), (parallel, ["build", "-j", "2"])],
+            )
+        )
+    for result in runs:
+        ok(result)
+    assert tree(lantern_project / "out") == tree(parallel / "out")
+
+
+def test_bad_jobs_value(lantern_project: Path, lantern_cli: RunLantern) -> None:
+    result = lantern_cli(["build", "--jobs", "0"], lantern_project)
+    assert result.returncode == 2
+    assert result.stderr == "lantern: error: --jobs must be at least 1 [FX9000]\n"
+
+
+# -- staleness ----------------------------------------------------------------
+
+GOOD = "good/OutParams/P0"
+
+
+def test_check_lists_stale_missing_and_extra(
+    lantern_project: Path, lantern_cli: RunLantern
+) -> None:
+    out = lantern_project / "out"
+    result = ok(lantern_cli(["check"], lantern_project))
+    assert result.stderr == "lantern: out/ is up to date\n"
+    (out / f"{GOOD}/frag.330.glsl").write_text("// edited by hand\n")
+    (out / f"{GOOD}/vert.spv").unlink()
+    (out / "good" / "stray").mkdir()
+    (out / "good" / "stray" / "old.glsl").write_text("// left over\n")
+    (out / "notes.txt").write_text("not ours: never reported\n")
+    before = tree(out)
+    result = lantern_cli(["check"], lantern_project)
+    assert result.returncode == 1
+    assert result.stderr.splitlines() == [
+        "out/good/OutParams/P0/frag.330.glsl:1:1: error: stale: run `lantern build` [FX0001]",
+        "out/good/OutParams/P0/vert.spv:1:1: error: missing: run `lantern build` [FX0001]",
+        "out/good/stray/old.glsl:1:1: error: extra: run `lantern build` [FX0001]",
+    ]
+    assert tree(out) == before, "check wrote something"
+    result = ok(lantern_cli(["build"], lantern_project))
+    assert result.stderr.splitlines() == [
+        "lantern: 1 effect(s), 1 compiled, out/ 3 file(s) written",
+        "  out/good/OutParams/P0/vert.spv",
+        "  out/good/OutParams/P0/frag.330.glsl",
+        "  out/good/stray/old.glsl",
+    ]
+    assert ok(lantern_cli(["check"], lantern_project)).stderr == "lantern: out/ is up to date\n"
+    assert not (out / "good" / "stray").exists()
+    assert (out / "notes.txt").exists()
+
+
+def test_missing_manifest_is_reported(lantern_project: Path, lantern_cli: RunLantern) -> None:
+    (lantern_project / "out" / "manifest.json").unlink()
+    result = lantern_cli(["check"], lantern_project)
+    assert result.returncode == 1
+    assert result.stderr.splitlines() == [
+        "out/manifest.json:1:1: error: missing: run `lantern build` [FX0001]"
+    ]
+
+
+def test_new_and_removed_effects(lantern_project: Path, lantern_cli: RunLantern) -> None:
+    shutil.copyfile(CORPUS / "const_uniform.fx", lantern_project / "shaders" / "scalar.fx")
+    result = lantern_cli(["check"], lantern_project)
+    assert result.returncode == 1
+    lines = result.stderr.splitlines()
+    assert "out/manifest.json:1:1: error: stale: run `lantern build` [FX0001]" in lines
+    assert "out/scalar/Const/P0/vert.spv:1:1: error: missing: run `lantern build` [FX0001]" in (
+        lines
+    )
+    ok(lantern_cli(["build"], lantern_project))
+    (lantern_project / "shaders" / "scalar.fx").unlink()
+    result = lantern_cli(["check"], lantern_project)
+    assert result.returncode == 1
+    lines = result.stderr.splitlines()
+    assert "out/scalar/Const/P0/vert.spv:1:1: error: extra: run `lantern build` [FX0001]" in (lines)
+    ok(lantern_cli(["build"], lantern_project))
+    assert sorted({p.split("/")[0] for p in tree(lantern_project / "out")}) == [
+        "good",
+        "manifest.json",
+    ]
+
+
+def test_editing_an_include_makes_its_effect_stale(
+    lantern_project: Path, lantern_cli: RunLantern
+) -> None:
+    add_effects(lantern_project)
+    ok(lantern_cli(["build"], lantern_project))
+    ok(lantern_cli(["check"], lantern_project))
+    lighting = lantern_project / "shaders" / "inc" / "lighting.fxh"
+    text = lighting.read_text()
+    assert "saturate(dot(" in text
+    lighting.write_text(text.replace("saturate(dot(", "0.5 * saturate(dot("))
+    result = lantern_cli(["check"], lantern_project)
+    assert result.returncode == 1
+    stale = [line.split(":")[0] for line in result.stderr.splitlines()]
+    assert "out/manifest.json" in stale
+    assert "out/includes/Lit/P0/frag.330.glsl" in stale
+    assert all(p == "out/manifest.json" or p.startswith("out/includes/") for p in stale), stale
+    result = ok(lantern_cli(["build"], lantern_project))
+    assert summary(result).startswith("lantern: 3 effect(s), 1 compiled, out/ ")
+    ok(lantern_cli(["check"], lantern_project))
+
+
+# -- the no-op build ------------------------------------------------------------
+
+
+def _logging_glslang(folder: Path, log: Path) -> Path:
+    real = shutil.which("glslangValidator")
+    assert real
+    tool = folder / "glslangValidator"
+    tool.write_text(f'#!/bin/sh\necho "$@" >> "{log}"\nexec "{real}" "$@"\n')
+    tool.chmod(tool.stat().st_mode | stat.S_IXUSR)
+    return tool
+
+
+def test_noop_build_compiles_nothing(
+    lantern_project: Path, lantern_cli: RunLantern, tmp_path: Path
+) -> None:
+    log = tmp_path / "glslang.log"
+    env = {
+        "LANTERN_GLSLANGVALIDATOR": str(_logging_glslang(tmp_path, log)),
+        "XDG_CACHE_HOME": str(tmp_path / "cache"),
+    }
+    add_effects(lantern_project)
+    first = ok(lantern_cli(["build"], lantern_project, env=env))
+    assert summary(first).startswith("lantern: 3 effect(s), 2 compiled, out/ ")
+    assert "-V" in log.read_text()
+    log.write_text("")
+    before = {p: p.stat().st_mtime_ns for p in (lantern_project / "out").rglob("*")}
+    result = ok(lantern_cli(["build"], lantern_project, env=env))
+    assert result.stderr == "lantern: 3 effect(s), 0 compiled, out/ up to date\n"
+    ok(lantern_cli(["check"], lantern_project, env=env))
+    assert log.read_text() == "", "a no-op build or check started glslangValidator"
+    after = {p: p.stat().st_mtime_ns for p in (lantern_project / "out").rglob("*")}
+    assert before == after
+
+
+# -- concurrency ----------------------------------------------------------------
+
+
+def test_concurrent_builds_of_one_folder(lantern_project: Path, lantern_cli: RunLantern) -> None:
+    add_effects(lantern_project)
+    with ThreadPoolExecutor(2) as pool:  # two processes at once
+        runs = list(pool.map(lambda _: lantern_cli(["build", "-j", "1"], lantern_project), [0, 1]))
+    for result in runs:
+        ok(result)
+    compiled = sorted(summary(r).split(", ")[1] for r in runs)
+    assert compiled == ["0 compiled", "2 compiled"]  # the lock serialised them
+    assert ok(lantern_cli(["check"], lantern_project)).stderr == "lantern: out/ is up to date\n"
+    assert list((lantern_project / "out").rglob(".*")) == []  # no temporary files left
+
+
+# -- output formats -------------------------------------------------------------
+
+
+def _bad_effect(project: Path) -> None:
+    (project / "shaders" / "broken.fx").write_text(
+        "float4 tint\nfloat4 PS() : COLOR { return tint; }\n"
+    )
+
+
+def test_format_github(lantern_project: Path, lantern_cli: RunLantern) -> None:
+    _bad_effect(lantern_project)
+    result = lantern_cli(["build", "--format", "github"], lantern_project)
+    assert result.returncode == 1
+    assert result.stdout == ""
+    assert result.stderr == (
+        "::error file=shaders/broken.fx,line=2,col=1,title=FX2001::"
+        "expected ';' after the declaration, found 'float4'\n"
+    )
+
+
+def test_format_json(lantern_project: Path, lantern_cli: RunLantern) -> None:
+    _bad_effect(lantern_project)
+    result = lantern_cli(["build", "--format", "json"], lantern_project)
+    assert result.returncode == 1
+    assert result.stderr == ""
+    assert json.loads(result.stdout) == [
+        {
+            "file": "shaders/broken.fx",
+            "line": 2,
+            "col": 1,
+            "severity": "error",
+            "code": "FX2001",
+            "message": "expected ';' after the declaration, found 'float4'",
+        }
+    ]
+    (lantern_project / "shaders" / "broken.fx").unlink()
+    result = ok(lantern_cli(["build", "--format", "json"], lantern_project))
+    assert json.loads(result.stdout) == []
+    (lantern_project / "out" / "manifest.json").write_text("{}")
+    result = lantern_cli(["check", "--format", "json"], lantern_project)
+    assert result.returncode == 1
+    assert json.loads(result.stdout) == [
+        {
+            "file": "out/manifest.json",
+            "line": 1,
+            "col": 1,
+            "severity": "error",
+            "code": "FX0001",
+            "message": "stale: run `lantern build`",
+        }
+    ]
+
+
+def test_format_github_for_stale_outputs(lantern_project: Path, lantern_cli: RunLantern) -> None:
+    (lantern_project / "out" / f"{GOOD}/vert.hlsl").write_text("// edited\n")
+    result = lantern_cli(["check", "--format", "github"], lantern_project)
+    assert result.returncode == 1
+    assert result.stderr == (
+        "::error file=out/good/OutParams/P0/vert.hlsl,line=1,col=1,title=FX0001::"
+        "stale: run `lantern build`\n"
+    )
+
+
+# -- [tool.lantern] ---------------------------------------------------------------
+
+
+def test_tool_lantern_source_and_output(lantern_cli: RunLantern, tmp_path: Path) -> None:
+    project = tmp_path / "custom"
+    (project / "fx" / "effects").mkdir(parents=True)
+    (project / "pyproject.toml").write_text(
+        '[tool.lantern]\nsource = "fx/effects"\noutput = "build/shaders"\n'
+    )
+    shutil.copyfile(CORPUS / "scalar_ps.fx", project / "fx" / "effects" / "scalar.fx")
+    result = ok(lantern_cli(["build"], project))
+    assert summary(result).startswith("lantern: 1 effect(s), 1 compiled, build/shaders/ ")
+    made = sorted(p.relative_to(project).as_posix() for p in project.rglob("*") if p.is_file())
+    assert "build/shaders/manifest.json" in made
+    assert "build/shaders/scalar/Textured/P0/frag.330.glsl" in made
+    assert not (project / "generated").exists() and not (project / "hlsl").exists()
+    assert all(
+        p.startswith(("build/shaders/", "fx/effects/")) or p == "pyproject.toml" for p in made
+    )
+    assert ok(lantern_cli(["check"], project)).stderr == "lantern: build/shaders/ is up to date\n"
+    ok(lantern_cli(["check"], project / "fx"))  # the project is found upwards
+    # Diagnostics name files as the user in the working directory would type them.
+    (project / "fx" / "effects" / "scalar.fx").write_text("float4 x\n")
+    result = lantern_cli(["check"], project / "fx")
+    assert result.returncode == 1
+    assert result.stderr == (
+        "effects/scalar.fx:1:9: error: expected ';' after the declaration, "
+        "found the end of the file [FX2001]\n"
+    )
+
+
+@pytest.mark.parametrize(
+    ("settings", "message"),
+    [
+        (
+            'source = "nowhere"\n',
+            "lantern: error: source folder nowhere does not exist [FX9011]\n",
+        ),
+        ('sources = "fx"\n', "unknown key tool.lantern.sources [FX9010]\n"),
+        ("output = 3\n", "tool.lantern.output must be a string [FX9010]\n"),
+    ],
+)
+def test_tool_lantern_errors(
+    lantern_cli: RunLantern, tmp_path: Path, settings: str, message: str
+) -> None:
+    (tmp_path / "pyproject.toml").write_text(f"[tool.lantern]\n{settings}")
+    result = lantern_cli(["build"], tmp_path)
+    assert result.returncode == 2
+    assert "Traceback" not in result.stderr
+    assert result.stderr.endswith(message), result.stderr
