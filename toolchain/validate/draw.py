@@ -117,14 +117,9 @@ def _pack(block: bytearray, u: dict[str, Any], value: npt.NDArray[np.float64]) -
     count = 1
     for n in u["array"]:
         count *= n
-    kind = u["type"][:4]
-    dtype = (
-        np.int32
-        if kind in ("int", "bool")
-        else np.uint32
-        if kind in ("uint", "dwor")
-        else np.float32
-    )
+    # Every parameter is float32 in the block, int and bool too (D3D9's float
+    # registers; see compile.conventions "numeric_parameters").
+    dtype = np.float32
     values = value.reshape(count, rows, cols)
     is_matrix = _NUMERIC.match(u["type"]) and _NUMERIC.match(u["type"]).group(3)  # type: ignore[union-attr]
     element = u["size"] // count if count > 1 else 0  # std140 array stride
