@@ -17,7 +17,6 @@ import hashlib
 import json
 import os
 import tempfile
-import threading
 from collections.abc import Iterator
 from concurrent.futures import ThreadPoolExecutor
 from contextlib import contextmanager
@@ -101,7 +100,6 @@ def _compile_effect(
     fingerprint: str,
     versions: dict[str, str],
     jobs: int,
-    slots: threading.BoundedSemaphore | None = None,
 ) -> tuple[dict[str, Any], dict[str, bytes]]:  # noqa: E501
     effect = load_effect(path, source, __version__)
     names = [f.name for f in effect.pp.files]
@@ -123,12 +121,9 @@ def _compile_effect(
     def work(key: tuple[str, str]) -> PassOutput:
         t = techniques[key[0]]
         p = next(p for p in t.passes if p.name == key[1])
-        if slots is None:
-            return compile_pass(effect, t, p, units[key])
-        with slots:  # one tool process per slot, across all effects of the build
-            return compile_pass(effect, t, p, units[key])
+        return compile_pass(effect, t, p, units[key])
 
-    with ThreadPoolExecutor(max_workers=max(1, jobs)) as pool:
+    with ThreadPoolExecutor(max_workers=max(1, len(keys))) as pool:
         results = list(pool.map(_capture(work), keys))
     for key, (result, error) in zip(keys, results, strict=True):
         if error is not None:
@@ -188,12 +183,13 @@ def plan(source: Path, output: Path, jobs: int | None = None) -> Plan:
         else:
             entries[path.stem] = entry
             result.expected.update(fresh)
-    with ThreadPoolExecutor(max_workers=max(1, min(jobs, len(todo) or 1))) as pool:
-        slots = threading.BoundedSemaphore(max(1, jobs))
-        compile_one = _capture(
-            lambda p: _compile_effect(p, source, fingerprint, versions, jobs, slots)
-        )
-        results = list(pool.map(compile_one, todo))
+    tools.set_parallelism(jobs)
+    # The biggest effects first, so the last one to finish is a small one.
+    order = sorted(todo, key=lambda p: -p.stat().st_size)
+    with ThreadPoolExecutor(max_workers=max(1, len(todo))) as pool:
+        compile_one = _capture(lambda p: _compile_effect(p, source, fingerprint, versions, jobs))
+        done = dict(zip(order, pool.map(compile_one, order), strict=True))
+    results = [done[p] for p in todo]
     for path, (res, error) in zip(todo, results, strict=True):
         result.compiled.append(path.stem)
         if error is not None:
@@ -341,6 +337,7 @@ def build_one(path: Path, output: Path, jobs: int | None = None) -> tuple[Plan, 
     with build_lock(output):
         result = Plan()
         versions = tools.versions()
+        tools.set_parallelism(jobs or os.cpu_count() or 1)
         try:
             entry, files = _compile_effect(
                 path, source, _fingerprint(), versions, jobs or os.cpu_count() or 1

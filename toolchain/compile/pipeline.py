@@ -25,6 +25,7 @@ from __future__ import annotations
 
 import re
 import tempfile
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -77,15 +78,31 @@ def compile_pass(
     effect: Effect, t: TechniqueModel, p: PassModel, units: dict[str, Unit]
 ) -> PassOutput:
     out = PassOutput({s: u.text for s, u in units.items()}, {}, {})
-    with tempfile.TemporaryDirectory(prefix="lantern-") as tmp:
+    with (
+        tempfile.TemporaryDirectory(prefix="lantern-") as tmp,
+        ThreadPoolExecutor(len(DIALECTS)) as pool,
+    ):
         work = Path(tmp)
-        for stage, unit in units.items():
-            out.spirv[stage] = _glslang(effect, t, p, stage, unit, work)
-            out.reflection[stage] = spirv.reflect(out.spirv[stage])
+        # Threads only wait on tool processes; tools.set_parallelism bounds how many run.
+        spv = dict(
+            zip(
+                units,
+                pool.map(lambda s: _glslang(effect, t, p, s, units[s], work), units),
+                strict=True,
+            )
+        )
+        for stage in units:
+            out.spirv[stage] = spv[stage]
+            out.reflection[stage] = spirv.reflect(spv[stage])
         _check_varyings(effect, t, p, out)
-        for dialect in DIALECTS:
-            out.glsl[dialect] = {s: _cross(effect, t, p, s, dialect, work) for s in units}
-            _revalidate(effect, t, p, dialect, out.glsl[dialect], work)
+
+        def dialect_outputs(dialect: str) -> dict[str, str]:
+            texts = {s: _cross(effect, t, p, s, dialect, work) for s in units}
+            _revalidate(effect, t, p, dialect, texts, work)
+            return texts
+
+        for dialect, texts in zip(DIALECTS, pool.map(dialect_outputs, DIALECTS), strict=True):
+            out.glsl[dialect] = texts
     return out
 
 

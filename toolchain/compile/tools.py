@@ -16,6 +16,7 @@ import os
 import shutil
 import signal
 import subprocess
+import threading
 from dataclasses import dataclass
 from functools import cache
 from pathlib import Path
@@ -103,9 +104,26 @@ def _signal_name(number: int) -> str:
         return f"signal {number}"
 
 
+_slots: threading.BoundedSemaphore | None = None
+
+
+def set_parallelism(jobs: int) -> None:
+    """At most ``jobs`` tool processes at once in this process, however many
+    threads the build uses (a build parallelises effects, passes and dialects)."""
+    global _slots
+    _slots = threading.BoundedSemaphore(max(1, jobs))
+
+
 def run(
     tool: str, args: list[str], cwd: Path | None = None, stdin: bytes | None = None
 ) -> ToolResult:
+    if _slots is None:
+        return _run(tool, args, cwd, stdin)
+    with _slots:
+        return _run(tool, args, cwd, stdin)
+
+
+def _run(tool: str, args: list[str], cwd: Path | None, stdin: bytes | None) -> ToolResult:
     exe = find(tool)
     limit = timeout_s()
     try:

@@ -119,43 +119,30 @@ class RefEngine:
         """One pass: colour (H, W, 4) float64, owning draw (H, W) (-1 background)
         and primitive (H, W), numbered across the pass's draws."""
         width, height = int(rp.width), int(rp.height)
-        n_pixels = width * height
-        depth = np.ones(n_pixels, dtype=np.float64)
-        owner = np.full(n_pixels, -1, dtype=np.intp)
-        primitive = np.full(n_pixels, -1, dtype=np.int32)
-
-        # Per draw: model, uniforms, its winners' varyings and their pixels (row-major).
-        drawn: list[tuple[ReferenceModel, dict[str, Any], dict[str, FloatArray], IntArray]] = []
-        first_triangle = 0
-        for d, draw in enumerate(rp.draws):
+        # One depth buffer for the pass's draws, tested in order (see raster.py).
+        target = raster.Rasterizer(width, height)
+        drawn: list[tuple[ReferenceModel, dict[str, Any]]] = []
+        for draw in rp.draws:
             model = get_model(draw.reference)
             inputs = {k: np.asarray(v, dtype=np.float64) for k, v in draw.vertices.items()}
             uniforms = dict(draw.uniforms)
             clip, varyings = model.vertex(inputs, uniforms)
-            result = raster.rasterize(
-                clip, varyings, draw.indices, width, height, subpixel_bits=self.subpixel_bits
-            )
-            flat = result.rows * width + result.cols
-            # The draw's own winners, against what the earlier draws left (LESS).
-            z = result.depth.reshape(-1)
-            # (The first draw meets a cleared buffer its fragments already beat.)
-            wins = flat if d == 0 else flat[z[flat] < depth[flat]]
-            depth[wins] = z[wins]
-            owner[wins] = d
-            primitive[wins] = result.primitive.reshape(-1)[wins] + first_triangle
-            first_triangle += np.asarray(draw.indices).reshape(-1, 3).shape[0]
-            drawn.append((model, uniforms, result.varyings, flat))
+            target.draw(clip, varyings, draw.indices, subpixel_bits=self.subpixel_bits)
+            drawn.append((model, uniforms))
+        owner = target.owner()
+        primitive = target.primitive()
 
+        n_pixels = width * height
         rgba = np.empty((height, width, 4), dtype=np.float64)
         rgba[:] = np.asarray(rp.clear_color, dtype=np.float64)
         out = rgba.reshape(-1, 4)
-        for d, (model, uniforms, fragments, flat) in enumerate(drawn):
-            keep = owner[flat] == d
-            n_kept = int(np.count_nonzero(keep))
+        owner_flat = owner.reshape(-1)
+        for d, (model, uniforms) in enumerate(drawn):
+            flat: IntArray = np.flatnonzero(owner_flat == d)
+            n_kept = int(flat.size)
             if n_kept == 0:
                 continue
-            if n_kept < flat.size:  # overdrawn by a later draw: shade the rest only
-                fragments = {k: v[keep] for k, v in fragments.items()}
+            _, fragments = target.fragments(d, flat)
             sampler = _Samplers(_textures(model, rp.draws[d], targets), targets)
             color = np.asarray(model.pixel(fragments, uniforms, sampler), dtype=np.float64)
             if color.shape != (n_kept, 4):
@@ -163,8 +150,11 @@ class RefEngine:
                     f"model {rp.draws[d].reference!r} pixel() returned {color.shape}, "
                     f"expected ({n_kept}, 4)"
                 )
-            out[flat[keep]] = color
-        return rgba, owner.reshape(height, width), primitive.reshape(height, width)
+            if n_kept == n_pixels:  # the draw owns every pixel: flat is 0 .. n - 1
+                out[:] = color
+            else:
+                out[flat] = color
+        return rgba, owner, primitive
 
     def close(self) -> None:
         pass

@@ -326,8 +326,14 @@ def coverage(
             ed.ya[0].tolist(),
             scratch.e,
         )
-        mask = _inside(e, ed.top_left[0].tolist(), scratch.mask[:n], scratch.test[:n])
-        out[ra : rb + 1, ca : cb + 1] = mask.reshape(rb - ra + 1, cb - ca + 1)
+        shape = (rb - ra + 1, cb - ca + 1)
+        mask = _inside(
+            e,
+            ed.top_left[0].tolist(),
+            scratch.mask[:n].reshape(shape),
+            scratch.test[:n].reshape(shape),
+        )
+        out[ra : rb + 1, ca : cb + 1] = mask
     return out
 
 
@@ -543,10 +549,9 @@ class Rasterizer:
                     continue
                 n_rows, n_cols = rb - ra + 1, cb - ca + 1
                 n = n_rows * n_cols
-                e = _edge_functions(
-                    px_all[ca : cb + 1], py_all[ra : rb + 1], a, b, xa, ya, sc.e
-                )
-                mask = _inside(e, tl, sc.mask[:n].reshape(n_rows, n_cols), sc.test[:n])
+                e = _edge_functions(px_all[ca : cb + 1], py_all[ra : rb + 1], a, b, xa, ya, sc.e)
+                shape = (n_rows, n_cols)
+                mask = _inside(e, tl, sc.mask[:n].reshape(shape), sc.test[:n].reshape(shape))
                 count = int(np.count_nonzero(mask))
                 if count == 0:
                     continue
@@ -557,7 +562,7 @@ class Rasterizer:
                 z = np.matmul(lam, zv, out=sc.z[:n])
                 np.clip(z, 0.0, 1.0, out=z)
                 z2 = z.reshape(n_rows, n_cols)
-                test = np.less(z2, d, out=sc.test[:n].reshape(n_rows, n_cols))
+                test = np.less(z2, d, out=sc.test[:n].reshape(shape))
                 test &= mask
                 if count == 1 and total == 0:
                     # Remember the pixel: if it stays the triangle's only one,
@@ -601,9 +606,11 @@ class Rasterizer:
         sc = self._scratch
         total = 0
         for ra, rb, ca, cb in strips:
-            n = (rb - ra + 1) * (cb - ca + 1)
+            shape = (rb - ra + 1, cb - ca + 1)
+            n = shape[0] * shape[1]
             e = _edge_functions(px_all[ca : cb + 1], py_all[ra : rb + 1], a, b, xa, ya, sc.e)
-            total += int(np.count_nonzero(_inside(e, tl, sc.mask[:n], sc.test[:n])))
+            mask = _inside(e, tl, sc.mask[:n].reshape(shape), sc.test[:n].reshape(shape))
+            total += int(np.count_nonzero(mask))
         return total
 
     @property
@@ -631,9 +638,7 @@ class Rasterizer:
         result: npt.NDArray[np.int32] = self._table(values, np.int32)[self._winner]
         return result
 
-    def fragments(
-        self, draw: int, flat: IntArray
-    ) -> tuple[FloatArray, dict[str, FloatArray]]:
+    def fragments(self, draw: int, flat: IntArray) -> tuple[FloatArray, dict[str, FloatArray]]:
         """Perspective-correct weights (P, 3) on the triangle's vertices and the
         interpolated varyings of draw ``draw`` at pixels ``flat`` (row * width +
         col), which that draw must own."""
