@@ -22,16 +22,17 @@ from concurrent.futures import ThreadPoolExecutor
 from contextlib import contextmanager
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from toolchain import __version__
 from toolchain.build import manifest as mf
 from toolchain.compile import tools
-from toolchain.compile.pipeline import PassOutput, compile_pass
 from toolchain.diagnostics import Coord, Diagnostic, LanternError
-from toolchain.frontend.effect import load_effect
 from toolchain.frontend.source import display_path
-from toolchain.translate.unit import Unit, translate_pass
+
+if TYPE_CHECKING:  # imported when something compiles, not for a no-op check
+    from toolchain.compile.pipeline import PassOutput
+    from toolchain.translate.unit import Unit
 
 MANIFEST = "manifest.json"
 OWNED_SUFFIXES = (".hlsl", ".spv", ".glsl", ".json")
@@ -101,6 +102,10 @@ def _compile_effect(
     versions: dict[str, str],
     jobs: int,
 ) -> tuple[dict[str, Any], dict[str, bytes]]:  # noqa: E501
+    from toolchain.compile.pipeline import compile_pass
+    from toolchain.frontend.effect import load_effect
+    from toolchain.translate.unit import translate_pass
+
     effect = load_effect(path, source, __version__)
     names = [f.name for f in effect.pp.files]
     digest = input_hash(source, names, fingerprint, versions) or ""

@@ -40,16 +40,17 @@ from __future__ import annotations
 
 import hashlib
 import json
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from toolchain.compile.conventions import CONVENTIONS
-from toolchain.compile.pipeline import DIALECTS, PassOutput
+from toolchain.compile.dialects import DIALECTS
 from toolchain.compile.spirv import BLOCK_INSTANCE_NAME, Member
-from toolchain.frontend import ast
-from toolchain.frontend.effect import Effect, annotation_values, render_value
-from toolchain.frontend.parser import TEXTURE_TYPES
 from toolchain.translate.semantics import block_member, components
-from toolchain.translate.unit import Unit
+
+if TYPE_CHECKING:  # the no-op check path reads manifests without the compiler
+    from toolchain.compile.pipeline import PassOutput
+    from toolchain.frontend.effect import Effect
+    from toolchain.translate.unit import Unit
 
 SCHEMA = 1
 _MATRIX = __import__("re").compile(r"^[a-z0-9]+?([1-4])x([1-4])$")
@@ -97,6 +98,10 @@ def effect_entry(
     passes: dict[tuple[str, str], tuple[PassOutput, dict[str, Unit]]],
     files: dict[str, bytes],
 ) -> dict[str, Any]:  # noqa: E501
+    from toolchain.frontend import ast
+    from toolchain.frontend.effect import annotation_values, render_value
+    from toolchain.frontend.parser import TEXTURE_TYPES
+
     # The block is the same in every stage that keeps it (one cbuffer, std140),
     # but a stage that reads no parameter drops it: take each member's offset
     # from the first stage that has it.

@@ -30,27 +30,12 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from toolchain.compile import spirv, tools
+from toolchain.compile.dialects import DIALECTS
 from toolchain.compile.spirv import Reflection
 from toolchain.diagnostics import Coord, Diagnostic, LanternError
 from toolchain.frontend.effect import Effect, PassModel, TechniqueModel
 from toolchain.translate.unit import Unit
 
-# dialect -> (label, SPIRV-Cross flags, glslang validation flags)
-DIALECTS: dict[str, tuple[str, list[str], list[str]]] = {
-    "330": ("GLSL 330 core", ["--version", "330", "--no-es", "--fixup-clipspace"], []),
-    "120": ("GLSL 120", ["--version", "120", "--no-es", "--flatten-ubo", "--fixup-clipspace"], []),
-    "100es": (
-        "GLSL ES 100",
-        ["--version", "100", "--es", "--flatten-ubo", "--fixup-clipspace"],
-        [],
-    ),
-    "300es": ("GLSL ES 300", ["--version", "300", "--es", "--fixup-clipspace"], []),
-    "450": (
-        "GLSL 450 (Vulkan)",
-        ["--version", "450", "--vulkan-semantics"],
-        ["-V", "--target-env", "vulkan1.1"],
-    ),
-}
 STAGE_WORD = {"vert": "vertex", "frag": "pixel"}
 WRAPPER_FILE = "lantern-wrapper"  # the #line name of the generated entry wrapper
 _GLSLANG_ERR = re.compile(r"^ERROR: (?P<file>[^:]+):(?P<line>\d+): (?P<msg>.*)$")
