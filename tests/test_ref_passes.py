@@ -484,3 +484,16 @@ def test_spheroid_and_pass_chain_are_fast() -> None:
     # Typically ~0.1 s each; generous against a loaded machine.
     assert sphere_s < 2.0, sphere_s
     assert chain_s < 2.0, chain_s
+
+
+def test_colours_land_on_their_pixels_in_any_order() -> None:
+    from toolchain.engines.ref.engine import _store
+
+    for order in ([0, 1, 2, 3], [0, 2, 1, 3], [3, 2, 1, 0], [5, 1, 7], [4], [2, 3], [6, 0]):
+        pixels = np.array(order, dtype=np.intp)
+        out = np.zeros((8, 4))
+        color = np.arange(4 * len(order), dtype=np.float64).reshape(-1, 4) + 1.0
+        _store(out, pixels, color)
+        want = np.zeros((8, 4))
+        want[pixels] = color
+        np.testing.assert_array_equal(out, want)

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import functools
 import time
 from typing import Any
 
@@ -356,3 +357,224 @@ def test_cube_render_is_fast() -> None:
     assert 0.3 < frame.coverage.mean() < 0.7  # about half the screen
     assert np.isfinite(frame.rgba).all()
     assert elapsed < 3.0  # typically ~0.3 s; generous against a loaded machine
+
+
+# --- the optimised rasteriser against the plain per-triangle formulation ---------
+
+
+def _plain_rasterize(clip: np.ndarray, attr: np.ndarray, tris: np.ndarray, w: int, h: int) -> Any:
+    """The rasteriser as the module docstring states it, one triangle at a time:
+    flat index lists, an (n, 3) barycentric array per triangle, no culling of
+    any kind.  Returns primitive, depth, barycentric (H, W, 3) and varyings."""
+    from toolchain.engines.ref.raster import clip_triangle, snap
+
+    depth = np.ones(h * w)
+    prim = np.full(h * w, -1, dtype=np.int32)
+    bary = np.zeros((h * w, 3))
+    for t, tri in enumerate(tris):
+        for sub, weights in clip_triangle(clip[tri]):
+            win = to_window(sub, w, h)
+            xy = snap(win[:, :2], 8)
+            (x0, y0), (x1, y1), (x2, y2) = xy.tolist()
+            area2 = (x1 - x0) * (y2 - y0) - (y1 - y0) * (x2 - x0)
+            if area2 == 0.0 or not np.isfinite(area2):
+                continue
+            c0 = max(int(np.ceil(min(x0, x1, x2) - 0.5)), 0)
+            c1 = min(int(np.floor(max(x0, x1, x2) - 0.5)), w - 1)
+            r0 = max(int(np.ceil(min(y0, y1, y2) - 0.5)), 0)
+            r1 = min(int(np.floor(max(y0, y1, y2) - 0.5)), h - 1)
+            if c0 > c1 or r0 > r1:
+                continue
+            px = np.arange(c0, c1 + 1, dtype=np.float64) + 0.5
+            py = np.arange(r0, r1 + 1, dtype=np.float64) + 0.5
+            s = 1.0 if area2 > 0.0 else -1.0
+            verts = [(x0, y0), (x1, y1), (x2, y2)]
+            edges, mask = [], np.ones((py.size, px.size), dtype=bool)
+            for k in range(3):
+                xa, ya = verts[(k + 1) % 3]
+                xb, yb = verts[(k + 2) % 3]
+                a, b = -s * (yb - ya), s * (xb - xa)
+                e = (a * (px - xa))[None, :] + (b * (py - ya))[:, None]
+                mask &= (e >= 0.0) if (a > 0.0 or (a == 0.0 and b > 0.0)) else (e > 0.0)
+                edges.append(e)
+            local = np.flatnonzero(mask)
+            if local.size == 0:
+                continue
+            lam = np.stack([e.ravel()[local] for e in edges], axis=1) / abs(area2)
+            flat = (local // px.size + r0) * w + (local % px.size + c0)
+            z = np.clip(lam @ win[:, 2], 0.0, 1.0)
+            passed = z < depth[flat]
+            pw = lam[passed] / sub[:, 3][None, :]
+            pw /= pw.sum(axis=1, keepdims=True)
+            depth[flat[passed]] = z[passed]
+            prim[flat[passed]] = t
+            bary[flat[passed]] = pw @ weights
+    cov = np.flatnonzero(prim >= 0)
+    corner = tris[prim[cov]]
+    vary = bary[cov, 0:1] * attr[corner[:, 0]]
+    vary += bary[cov, 1:2] * attr[corner[:, 1]]
+    vary += bary[cov, 2:3] * attr[corner[:, 2]]
+    return prim.reshape(h, w), depth.reshape(h, w), bary[cov], vary
+
+
+def _soup(seed: int, n: int, w: int, h: int) -> tuple[np.ndarray, np.ndarray]:
+    """Random triangles with every awkward case: shared edges and vertices,
+    duplicates (equal depth), coplanar overlaps, near/far clipping, slivers,
+    one-pixel triangles, vertices on pixel centres and far outside the view."""
+    rng = np.random.default_rng(seed)
+    pts = [rng.uniform(-1.3, 1.3, size=(n, 2))]
+    pts.append((rng.integers(0, w, size=(n // 4, 1)) + 0.5) / w * 2 - 1)  # pixel columns
+    xy = np.concatenate([pts[0], np.c_[pts[1], rng.uniform(-1, 1, (n // 4, 1))]])
+    z = rng.choice([0.2, 0.5, 0.5, 0.9], size=len(xy)) + rng.normal(0, 0.3, len(xy))
+    wv = rng.uniform(0.5, 3.0, size=len(xy))
+    clip = np.c_[xy * wv[:, None], z * wv, wv]
+    clip[::17, :2] *= 1e4  # far outside: guard band
+    m = len(clip)
+    tris = rng.integers(0, m, size=(3 * n, 3))
+    tris[: n // 2, 1] = (tris[: n // 2, 0] + 1) % m  # fans and strips share edges
+    tris = np.concatenate([tris, tris[::7], tris[::5, ::-1]])  # duplicates, both windings
+    # Tiny triangles: a pixel or less.
+    centre = clip[rng.integers(0, m, n // 4)]
+    tiny = centre[:, None, :] + rng.normal(0, 0.6 / w, size=(n // 4, 3, 4)) * centre[:, None, 3:4]
+    tiny[..., 2:] = centre[:, None, 2:]
+    clip = np.concatenate([clip, tiny.reshape(-1, 4)])
+    tris = np.concatenate([tris, m + np.arange(3 * (n // 4)).reshape(-1, 3)])
+    return clip, tris
+
+
+@functools.lru_cache
+def _plain_soup(seed: int, size: tuple[int, int]) -> Any:
+    clip, tris = _soup(seed, 60, *size)
+    attr = np.c_[clip, np.arange(len(clip), dtype=float) % 7]
+    return clip, tris, attr, _plain_rasterize(clip, attr, tris, *size)
+
+
+@pytest.mark.parametrize(("seed", "size"), [(1, (40, 30)), (2, (64, 64)), (3, (97, 131))])
+@pytest.mark.parametrize("strip_pixels", [None, 1, 40])
+def test_rasterize_matches_the_plain_formulation(
+    seed: int, size: tuple[int, int], strip_pixels: int | None, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    from toolchain.engines.ref import raster
+
+    if strip_pixels is not None:  # every triangle cut into strips (of single rows for 1)
+        monkeypatch.setattr(raster, "_STRIP_PIXELS", strip_pixels)
+    w, h = size
+    clip, tris, attr, (prim, depth, bary, vary) = _plain_soup(seed, size)
+    assert (prim >= 0).mean() > 0.3 and len(np.unique(prim)) > 20
+    r = rasterize(clip, {"A": attr[:, :3], "B": attr[:, 3:]}, tris, w, h)
+    np.testing.assert_array_equal(r.primitive, prim)
+    np.testing.assert_array_equal(r.depth, depth)
+    np.testing.assert_array_equal(r.barycentric, bary)
+    np.testing.assert_array_equal(np.c_[r.varyings["A"], r.varyings["B"]], vary)
+    # Two draws sharing the depth buffer equal one draw of both (primitives
+    # numbered on), whatever order the pixels are shaded in.
+    half = len(tris) // 2
+    two = raster.Rasterizer(w, h)
+    two.draw(clip, {"A": attr}, tris[:half])
+    two.draw(clip, {"A": attr}, tris[half:])
+    np.testing.assert_array_equal(two.primitive(), prim)
+    np.testing.assert_array_equal(two.depth, depth)
+    got = np.zeros((h * w, attr.shape[1]))
+    for d in range(2):
+        flat = two.pixels(d)
+        got[flat] = two.fragments(d, flat)["A"]
+        shuffled = np.random.default_rng(d).permutation(flat)
+        np.testing.assert_array_equal(two.fragments(d, shuffled)["A"], got[shuffled])
+    np.testing.assert_array_equal(got[(prim >= 0).ravel()], vary)
+
+
+def test_large_triangles_in_strips_match_the_plain_formulation() -> None:
+    # Big triangles are cut into strips narrowed to their columns, and the depth
+    # bound skips strips: a cube drawn twice, the second time behind the first.
+    pos, uv, tris = _cube()
+    u = _lamp_uniforms()
+    clip = np.c_[pos, np.ones(len(pos))] @ u["viewProjection"]
+    far = clip.copy()
+    far[:, 2] = far[:, 2] * 0.5 + far[:, 3] * 0.5  # nearer the far plane
+    both = np.vstack([clip, far])
+    all_tris = np.vstack([tris, tris + len(pos), tris])  # the repeat loses every tie
+    attr = np.vstack([np.c_[uv, pos], np.c_[uv, pos]])
+    w, h = 480, 360
+    prim, depth, bary, vary = _plain_rasterize(both, attr, all_tris, w, h)
+    r = rasterize(both, {"V": attr}, all_tris, w, h)
+    assert (prim >= 0).mean() > 0.3
+    np.testing.assert_array_equal(r.primitive, prim)
+    np.testing.assert_array_equal(r.depth, depth)
+    np.testing.assert_array_equal(r.barycentric, bary)
+    np.testing.assert_array_equal(r.varyings["V"], vary)
+
+
+def test_engine_threads_give_the_same_bits() -> None:
+    pos, uv, tris = _cube()
+    from toolchain.scenes.paper import paper_texture
+
+    tex = Texture("smp0", 1, paper_texture(32))
+    draw = _draw(
+        "lamp", {"POSITION0": pos, "TEXCOORD0": uv}, tris, _lamp_uniforms(), [tex], (160, 120)
+    )
+    one = RefEngine({"threads": 1}).render(draw)
+    for threads in (2, 4):
+        other = RefEngine({"threads": threads}).render(draw)
+        np.testing.assert_array_equal(other.rgba, one.rgba)
+        np.testing.assert_array_equal(other.primitive, one.primitive)
+
+
+def test_one_pixel_triangles_and_one_pixel_strips(monkeypatch: pytest.MonkeyPatch) -> None:
+    # A triangle that covers one pixel has its depth from a one-row matmul (the
+    # plain formulation's path).  One that covers two, in strips of a pixel
+    # each, must not: its depths are rows of the (n, 3) matmul.
+    from toolchain.engines.ref import raster
+
+    w, h = 64, 64
+    rng = np.random.default_rng(12)
+    n = 600
+    cx = rng.integers(0, w, n) + 0.5 + rng.uniform(-0.2, 0.2, n)
+    cy = rng.integers(0, h - 1, n) + 0.5
+    dy = rng.choice([0.7, 1.4], n)  # one pixel or two, in one column
+    corners = np.stack(
+        [
+            np.c_[cx - 0.3, cy - 0.3],
+            np.c_[cx + 0.3, cy - 0.1],
+            np.c_[cx + rng.uniform(-0.1, 0.1, n), cy + dy],
+        ],
+        axis=1,
+    ).reshape(-1, 2)
+    wv = rng.uniform(0.5, 2.0, len(corners))
+    ndc = np.c_[corners[:, 0] / w * 2 - 1, 1 - corners[:, 1] / h * 2]
+    clip = np.c_[ndc * wv[:, None], rng.uniform(0.1, 0.9, len(corners)) * wv, wv]
+    tris = np.arange(len(corners)).reshape(-1, 3)
+    tris = np.concatenate([tris, tris[::3]])  # and again, losing or tying
+    prim, depth, _, _ = _plain_rasterize(clip, clip, tris, w, h)
+    assert (prim >= 0).sum() > 300
+    for strip_pixels in (16384, 1):
+        monkeypatch.setattr(raster, "_STRIP_PIXELS", strip_pixels)
+        r = raster.Rasterizer(w, h)
+        r.draw(clip, {}, tris)
+        np.testing.assert_array_equal(r.primitive(), prim)
+        np.testing.assert_array_equal(r.depth, depth)
+
+
+def test_edges_a_grid_step_from_pixel_centres() -> None:
+    # Vertices within a few 1/256 of pixel centres: edge functions at centres are
+    # small multiples of 1/65536 (0 and -1/65536 among them), where the top-left
+    # rule decides.  Coverage and rasterize() against the plain formulation.
+    rng = np.random.default_rng(21)
+    w = h = 12
+    centres = rng.integers(0, w, size=(1200, 3, 2)) + 0.5
+    win = centres + rng.integers(-3, 4, size=centres.shape) / 256.0
+    prims = 0
+    for k in range(0, len(win), 3):
+        ndc = np.c_[win[k : k + 3].reshape(-1, 2) / w * 2 - 1]
+        ndc[:, 1] *= -1
+        clip = np.c_[ndc, np.full(9, 0.5), np.ones(9)]
+        tris = np.arange(9).reshape(3, 3)
+        prim, depth, _, _ = _plain_rasterize(clip, clip, tris, w, h)
+        r = rasterize(clip, {}, tris, w, h)
+        np.testing.assert_array_equal(r.primitive, prim)
+        np.testing.assert_array_equal(r.depth, depth)
+        for t in range(3):
+            mask = coverage(win[k + t], w, h)
+            plain, _, _, _ = _plain_rasterize(clip, clip, tris[t : t + 1], w, h)
+            np.testing.assert_array_equal(mask, plain >= 0)
+        prims += int((prim >= 0).sum())
+    assert prims > 400

@@ -116,3 +116,125 @@ def test_errors_and_nan() -> None:
         sample(_texture(address_u="bogus"), np.zeros((1, 2)))
     out = sample(_texture(), np.array([[np.nan, 0.0], [0.125, 0.25]]))
     assert np.isnan(out[0]).all() and out[1, 0] == _t(0, 0)
+
+
+# --- the vectorised sampler against the formulas, element by element --------------
+
+
+def _naive_address(i: int, size: int, mode: str) -> tuple[int, bool]:
+    if mode == "wrap":
+        return i % size, True
+    if mode == "clamp":
+        return min(max(i, 0), size - 1), True
+    if mode == "mirror":
+        m = i % (2 * size)
+        return (m if m < size else 2 * size - 1 - m), True
+    return min(max(i, 0), size - 1), 0 <= i < size  # border
+
+
+def _naive_sample(tex: Texture, u: float, v: float) -> list[float]:
+    """The module docstring's formulas for one coordinate, in plain Python floats."""
+    import math
+
+    rgba = tex.rgba
+    h, w = rgba.shape[:2]
+    if not (math.isfinite(u) and math.isfinite(v)):
+        return [math.nan] * 4
+    limit = float(2**52)
+
+    def texel(i: int, j: int) -> list[float]:
+        ii, in_u = _naive_address(i, w, tex.address_u)
+        jj, in_v = _naive_address(j, h, tex.address_v)
+        if not (in_u and in_v):
+            return [float(c) for c in tex.border_color]
+        return [float(c) / 255.0 for c in rgba[jj, ii]]
+
+    def floor_index(x: float) -> int:
+        return int(math.floor(min(max(x, -limit), limit)))
+
+    if tex.min_filter == "point":
+        return texel(floor_index(u * w), floor_index(v * h))
+    us, vs = u * w - 0.5, v * h - 0.5
+    i0, j0 = floor_index(us), floor_index(vs)
+    a, b = us - math.floor(us), vs - math.floor(vs)
+    t00, t10, t01, t11 = texel(i0, j0), texel(i0 + 1, j0), texel(i0, j0 + 1), texel(i0 + 1, j0 + 1)
+    return [
+        (1.0 - a) * (1.0 - b) * t00[c]
+        + a * (1.0 - b) * t10[c]
+        + (1.0 - a) * b * t01[c]
+        + a * b * t11[c]
+        for c in range(4)
+    ]
+
+
+@pytest.mark.parametrize("size", [(4, 2), (3, 5), (8, 8)])
+@pytest.mark.parametrize("filt", ["point", "linear"])
+@pytest.mark.parametrize("mode", ["wrap", "clamp", "mirror", "border"])
+def test_sample_matches_the_formulas_bit_for_bit(
+    size: tuple[int, int], filt: str, mode: str
+) -> None:
+    from toolchain.engines.ref.sampling import texels
+
+    w, h = size
+    rng = np.random.default_rng(w * 100 + h)
+    rgba = rng.integers(0, 256, size=(h, w, 4), dtype=np.uint8)
+    tex = Texture(
+        "smp0",
+        1,
+        rgba,
+        min_filter=filt,
+        mag_filter=filt,
+        address_u=mode,
+        address_v="clamp" if mode == "wrap" else mode,
+        border_color=(0.25, 0.5, 0.75, 1.0),
+    )
+    uv = np.concatenate(
+        [
+            rng.uniform(-2.5, 3.5, size=(300, 2)),  # every texel, every copy
+            (rng.integers(-9, 12, size=(60, 2)) + 0.5) / np.array([w, h]),  # centres
+            rng.integers(-9, 12, size=(60, 2)) / np.array([w, h]),  # texel edges
+            [[1e300, 0.5], [-1e300, 0.5], [np.nan, 0.5], [0.5, np.inf], [-np.inf, 0.0]],
+        ]
+    )
+    want = np.array([_naive_sample(tex, float(u), float(v)) for u, v in uv])
+    for coords in (uv, np.asfortranarray(uv)):
+        got = sample(tex, coords)
+        np.testing.assert_array_equal(got, want)
+        assert got.flags.c_contiguous
+        np.testing.assert_array_equal(sample(tex, coords, decoded=texels(tex)), want)
+    # The memo: a column equal to the previous call's reuses its taps, same values.
+    memo: dict[object, object] = {}
+    finite = uv[:-5]
+    for offset in ((0.0, 0.0), (0.125, 0.0), (-0.375, 0.0), (0.0, 0.25), (0.0, -1.5)):
+        shifted = finite + np.array(offset)
+        expect = np.array([_naive_sample(tex, float(u), float(v)) for u, v in shifted])
+        np.testing.assert_array_equal(sample(tex, shifted, memo=memo), expect)
+    assert set(memo) == {"u", "v"}
+
+
+@pytest.mark.parametrize("size", [1, 3, 4, 7, 16])
+def test_address_modes_match_integer_arithmetic(size: int) -> None:
+    index = np.concatenate([np.arange(-5 * size, 5 * size), [-(2**52), 2**52, -(2**52) + 3]])
+    for mode in ("wrap", "clamp", "mirror", "border"):
+        got, inside = address(index.astype(np.int64), size, mode)
+        want = [_naive_address(int(i), size, mode) for i in index]
+        np.testing.assert_array_equal(got, [g for g, _ in want])
+        if mode == "border":
+            assert inside is not None
+            np.testing.assert_array_equal(inside, [k for _, k in want])
+
+
+def test_unorm8_matches_clamp_round() -> None:
+    from toolchain.engines.ref.sampling import unorm8
+
+    rng = np.random.default_rng(5)
+    c = np.concatenate(
+        [
+            rng.normal(0.5, 0.7, 100_000),
+            np.arange(256) / 255.0,
+            (np.arange(256) + 0.5) / 255.0,
+            [np.nan, np.inf, -np.inf, -0.0, 1e308, -1e308],
+        ]
+    )
+    want = np.rint(np.clip(np.nan_to_num(c, nan=0.0), 0.0, 1.0) * 255.0).astype(np.uint8)
+    np.testing.assert_array_equal(unorm8(c), want)

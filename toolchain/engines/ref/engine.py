@@ -6,14 +6,16 @@
 It never touches a driver.  ``render(draw)`` is ``render_passes(single_pass(draw))``.
 Per pass, every DrawCall runs its own reference model (``DrawCall.reference``,
 see ``models.py``) on the float64 vertex streams and its uniforms by HLSL name
-and is rasterised on its own (``raster.rasterize``: the per-pixel winner of
-that draw and its depth).  The draws are then composited in order against the
-pass's depth buffer (cleared to 1.0): a draw takes a pixel only where its depth
-is LESS than what the earlier draws left there.  That is exactly the shared
-depth buffer of a GPU: a sequential LESS test keeps the first fragment with the
-smallest depth, and so does "the first of this draw's minima, if it beats the
-earlier draws' minimum".  Each draw's model then shades only the pixels it
-finally owns (deferred; the same picture since nothing blends).
+and is rasterised, in order, into the pass's depth buffer (cleared to 1.0;
+``raster.Rasterizer``, which keeps only the per-pixel winner): a draw takes a
+pixel only where its depth is LESS than what was there.  That is exactly the
+shared depth buffer of a GPU: a sequential LESS test keeps the first fragment
+with the smallest depth, and so does "the first of this draw's minima, if it
+beats the earlier draws' minimum".  Each draw's model then shades only the
+pixels it finally owns (deferred; the same picture since nothing blends), in
+chunks of pixels: a model's ``pixel`` is a pure per-pixel function, as an HLSL
+pixel shader is, so the chunks are independent and run on ``threads``
+threads (option ``threads``; any number gives the same bits).
 
 ``primitive`` numbers the triangles of the pass's draws consecutively (draw k's
 triangle t is t plus the triangle count of draws 0..k-1), -1 for background;
@@ -34,7 +36,10 @@ The uniform block, SPIR-V and GLSL of the DrawCall are ignored.
 
 from __future__ import annotations
 
+import os
+import threading
 from collections.abc import Mapping
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import replace
 from typing import Any
 
@@ -59,6 +64,9 @@ ByteArray = npt.NDArray[np.uint8]
 IntArray = npt.NDArray[np.intp]
 
 
+# Pixels per model.pixel() call: intermediates of that many pixels stay in the caches.
+_SHADE_CHUNK = 32768
+
 FILL_RULE = (
     "edge functions on window positions snapped to 1/256 px, pixel centres at +0.5; "
     "top-left rule in y-down window space for either winding: an edge owns the centres "
@@ -79,6 +87,10 @@ class RefEngine:
         opts = dict(options or {})
         bits = opts.get("subpixel_bits", raster.SUBPIXEL_BITS)
         self.subpixel_bits: int | None = None if bits is None else int(bits)
+        # Threads for the pixel stage (chunks are independent: any number gives
+        # the same bits); default: the CPUs this process may use, at most 4.
+        threads = opts.get("threads")
+        self.threads = _default_threads() if threads is None else max(1, int(threads))
 
     def open(self) -> EngineInfo:
         return EngineInfo(
@@ -106,18 +118,19 @@ class RefEngine:
         # name -> (stored uint8 image, its UNORM8 decode for the samplers)
         targets: dict[str, tuple[ByteArray, FloatArray]] = {}
         for rp in passes:
-            rgba, owner, primitive = self._run_pass(rp, targets)
+            rgba, target = self._run_pass(rp, targets)
             if rp.target == FRAME:
-                return Frame(rgba=rgba, coverage=owner >= 0, primitive=primitive)
+                return Frame(rgba=rgba, coverage=target.coverage(), primitive=target.primitive())
             image = sampling.unorm8(rgba)
-            targets[rp.target] = (image, image.astype(np.float64) / 255.0)
+            # Decoded once per job (c/255, as sampling.texels).
+            targets[rp.target] = (image, sampling.decode(image))
         raise AssertionError("unreachable: check_passes() demands a last 'frame' pass")
 
     def _run_pass(
         self, rp: RenderPass, targets: Mapping[str, tuple[ByteArray, FloatArray]]
-    ) -> tuple[FloatArray, npt.NDArray[np.intp], npt.NDArray[np.int32]]:
-        """One pass: colour (H, W, 4) float64, owning draw (H, W) (-1 background)
-        and primitive (H, W), numbered across the pass's draws."""
+    ) -> tuple[FloatArray, raster.Rasterizer]:
+        """One pass: colour (H, W, 4) float64 and the rasteriser, which has the
+        coverage and the primitives (numbered across the pass's draws)."""
         width, height = int(rp.width), int(rp.height)
         # One depth buffer for the pass's draws, tested in order (see raster.py).
         target = raster.Rasterizer(width, height)
@@ -129,35 +142,84 @@ class RefEngine:
             clip, varyings = model.vertex(inputs, uniforms)
             target.draw(clip, varyings, draw.indices, subpixel_bits=self.subpixel_bits)
             drawn.append((model, uniforms))
-        owner = target.owner()
-        primitive = target.primitive()
-
-        n_pixels = width * height
-        rgba = np.empty((height, width, 4), dtype=np.float64)
-        rgba[:] = np.asarray(rp.clear_color, dtype=np.float64)
+        owned = [target.pixels(d) for d in range(len(drawn))]
+        if sum(flat.size for flat in owned) == width * height:
+            rgba = np.empty((height, width, 4))  # every pixel is shaded below
+        else:
+            rgba = _filled(height, width, rp.clear_color)
         out = rgba.reshape(-1, 4)
-        owner_flat = owner.reshape(-1)
-        for d, (model, uniforms) in enumerate(drawn):
-            flat: IntArray = np.flatnonzero(owner_flat == d)
-            n_kept = int(flat.size)
-            if n_kept == 0:
-                continue
-            _, fragments = target.fragments(d, flat)
-            sampler = _Samplers(_textures(model, rp.draws[d], targets), targets)
-            color = np.asarray(model.pixel(fragments, uniforms, sampler), dtype=np.float64)
-            if color.shape != (n_kept, 4):
+
+        # Shaded in chunks that stay in the CPU caches.  A pixel's colour is a
+        # function of its own varyings only, so chunks are independent (and may
+        # run on several threads: NumPy releases the GIL in its loops); every
+        # chunk has at least two rows (NumPy's matmul of one row takes another path).
+        samplers: list[_Samplers] = []
+        chunks: list[tuple[int, int, int]] = []
+        for d, (model, _) in enumerate(drawn):
+            samplers.append(_Samplers(_textures(model, rp.draws[d], targets), targets))
+            n_kept = int(owned[d].size)
+            n_chunks = -(-n_kept // _SHADE_CHUNK)
+            chunks += [
+                (d, n_kept * c // n_chunks, n_kept * (c + 1) // n_chunks) for c in range(n_chunks)
+            ]
+        local = threading.local()
+
+        def shade(chunk: tuple[int, int, int]) -> None:
+            d, lo, hi = chunk
+            model, uniforms = drawn[d]
+            mine: dict[int, _Samplers] | None = getattr(local, "samplers", None)
+            if mine is None:
+                mine = local.samplers = {}
+            if d not in mine:  # a thread's own memo, the shared texture decodes
+                mine[d] = samplers[d].fork()
+            part = owned[d][lo:hi]
+            fragments = target.fragments(d, part)
+            color = np.asarray(model.pixel(fragments, uniforms, mine[d]), dtype=np.float64)
+            if color.shape != (hi - lo, 4):
                 raise ValueError(
                     f"model {rp.draws[d].reference!r} pixel() returned {color.shape}, "
-                    f"expected ({n_kept}, 4)"
+                    f"expected ({hi - lo}, 4)"
                 )
-            if n_kept == n_pixels:  # the draw owns every pixel: flat is 0 .. n - 1
-                out[:] = color
-            else:
-                out[flat] = color
-        return rgba, owner, primitive
+            _store(out, part, color)
+
+        workers = min(self.threads, len(chunks))
+        if workers <= 1:
+            for chunk in chunks:
+                shade(chunk)
+        else:
+            with ThreadPoolExecutor(max_workers=workers) as pool:
+                for _ in pool.map(shade, chunks):  # re-raises the first failure in order
+                    pass
+        return rgba, target
 
     def close(self) -> None:
         pass
+
+
+_PIXEL = np.dtype((np.void, 4 * 8))  # one RGBA float64 pixel as an opaque item
+
+
+def _store(out: FloatArray, pixels: IntArray, color: FloatArray) -> None:
+    """``out[pixels] = color`` for (H*W, 4) ``out``: a slice for a run of
+    consecutive pixels, else a scatter of whole pixels as 32-byte items (much
+    cheaper than scattering rows of four floats)."""
+    n = pixels.size
+    first, last = int(pixels[0]), int(pixels[-1])
+    if last - first + 1 == n and (n < 3 or bool((np.diff(pixels) == 1).all())):
+        out[first : last + 1] = color
+    else:
+        items = out.view(_PIXEL).reshape(-1)
+        items[pixels] = np.ascontiguousarray(color).view(_PIXEL).reshape(-1)
+
+
+def _filled(height: int, width: int, color: Any) -> FloatArray:
+    """(H, W, 4) float64 filled with ``color`` (row by row: broadcasting a
+    4-vector over the image would run a 4-element inner loop per pixel)."""
+    rgba = np.empty((height, width, 4), dtype=np.float64)
+    rows = rgba.reshape(height, width * 4)
+    rows[0] = np.tile(np.asarray(color, dtype=np.float64).reshape(4), width)
+    rows[1:] = rows[0]
+    return rgba
 
 
 RENDER_TARGETS = (
@@ -186,6 +248,14 @@ def _textures(
     return out
 
 
+def _default_threads() -> int:
+    try:
+        cpus = len(os.sched_getaffinity(0))
+    except (AttributeError, OSError):
+        cpus = os.cpu_count() or 1
+    return max(1, min(cpus, 4))
+
+
 class _Samplers:
     """``tex2D`` for the models: sampler name -> the draw's texture, decoded once
     (render targets were decoded once per job, when stored)."""
@@ -194,12 +264,20 @@ class _Samplers:
         self,
         textures: list[Texture],
         targets: Mapping[str, tuple[ByteArray, FloatArray]] | None = None,
+        decoded: dict[str, FloatArray] | None = None,
     ) -> None:
         self._textures = {t.sampler: t for t in textures}
-        self._decoded: dict[str, FloatArray] = {}
+        # Shared with ``fork``s (a race decodes twice, the same values).
+        self._decoded: dict[str, FloatArray] = {} if decoded is None else decoded
+        # Per sampler: the last call's texel indices and weights per axis (sample(memo=)).
+        self._memo: dict[str, dict[Any, Any]] = {}
         for t in textures:
             if t.render_target is not None and targets and t.render_target in targets:
                 self._decoded[t.sampler] = targets[t.render_target][1]
+
+    def fork(self) -> _Samplers:
+        """The same textures and decodes with a memo of its own (one per thread)."""
+        return _Samplers(list(self._textures.values()), decoded=self._decoded)
 
     def __call__(self, name: str, uv: FloatArray) -> FloatArray:
         try:
@@ -209,4 +287,5 @@ class _Samplers:
             raise KeyError(f"no texture for sampler {name!r}; draw has: {known}") from None
         if name not in self._decoded:
             self._decoded[name] = sampling.texels(texture)
-        return sampling.sample(texture, uv, decoded=self._decoded[name])
+        memo = self._memo.setdefault(name, {})
+        return sampling.sample(texture, uv, decoded=self._decoded[name], memo=memo)

@@ -45,28 +45,37 @@ kept (deferred: the pixel function runs once per covered pixel afterwards,
 which is the same picture as shading every fragment since nothing blends).
 
 Implementation (``Rasterizer``; ``rasterize`` is one draw into a fresh one).
-Every step that decides a pixel is written so that it gives exactly the bits of
-the plain per-triangle formulation above, only faster:
+Every step that decides a pixel gives exactly the bits of the plain
+per-triangle formulation above (tests/test_ref_raster.py checks it against
+one), only faster:
 
 * The set-up (clip tests, window transform, snapping, areas, bounding boxes,
-  edge coefficients) is vectorised over all triangles of a draw; the same
+  edge coefficients) is vectorised over all triangles of a draw: the same
   float64 operations per element as one triangle at a time.
 * Each triangle is evaluated on 2-D slices of its pixel-centre bounding box:
   edge functions as ``A (p_x - x_a)`` per column plus ``B (p_y - y_a)`` per
-  row.  A large box is cut into strips of rows, each narrowed to the columns
-  the triangle can reach in it (computed with a one-pixel margin; the edge
-  functions still decide every pixel).
-* Depth is ``lam @ z_ndc`` with ``lam = E / |area|`` in an (n, 3) array: that
-  matmul (a BLAS gemv) is what decides depth ties, so it is kept exactly,
-  including NumPy's different path for a triangle that covers one pixel only.
+  row (for small boxes those terms are computed for a block of triangles at
+  once).  A large box is cut into strips of rows, each narrowed to the columns
+  the triangle can reach in it (with a one-pixel margin; the edge functions
+  still decide every pixel).  Snapped edge functions of moderate coordinates
+  are exact multiples of a grid g (1/65536 px^2), so "E >= 0" on top-left
+  edges is "E > -g/2": one comparison for all three edges.
+* Depth is ``lam @ z_ndc`` with ``lam = E / |area|`` as rows of an (n, 3)
+  array: that matmul (a BLAS gemv, FMA and all) decides depth ties, so it is
+  kept, row by row the same whatever n >= 2; NumPy computes a single row
+  another way, which is used exactly where the plain formulation used it (a
+  triangle that covers one pixel) and nowhere else.
 * The depth test runs per triangle on its slice of the pass's depth buffer; a
-  pixel keeps only the winning triangle's id, depth and its ``lam``.  A strip
+  pixel keeps only the winning triangle's id, depth and ``lam``.  A strip
   whose nearest possible depth cannot beat anything in the buffer there is
-  skipped (a bound with a 1e-12 margin, used only where edge functions are
-  exact).  The draws of a pass share the buffer: a sequential LESS test keeps
-  the first fragment of the smallest depth, whichever draw it is in.
-* Perspective-correct weights and varyings are computed once per pixel at the
-  end, from the kept ``lam``, only for the pixels a draw finally owns.
+  skipped (a rounding bound with a 1e-12 margin, used only where edge
+  functions are exact).  The draws of a pass share the buffer: a sequential
+  LESS test keeps the first fragment of the smallest depth, whichever draw it
+  is in, which is what testing each draw's winners against the earlier
+  draws' gives.
+* Perspective-correct weights and varyings are computed once per pixel, at
+  the end, from the kept ``lam``, only for the pixels a draw finally owns, in
+  any order (``pixels`` groups them by triangle when that saves gathers).
 """
 
 from __future__ import annotations
@@ -87,10 +96,21 @@ SUBPIXEL_BITS = 8
 # Target size of one strip of a large triangle's bounding box (pixels): a
 # strip's scratch arrays then stay in the CPU caches.
 _STRIP_PIXELS = 16384
-# Below this window-coordinate magnitude (pixels) snapped edge functions and
-# areas are exact in float64 (8 fractional bits: products need < 53 bits), so
-# the column ranges of strips and the depth bound are safe.
+# Below this window-coordinate magnitude (pixels) the column ranges computed
+# for strips are accurate to far better than their one-pixel margin, and (with
+# snapping, see ``_edges``) edge functions and areas are exact in float64.
 _EXACT_LIMIT = float(2**16)
+# Triangles whose bounding box is at most this many pixels each way are scanned
+# in one piece, with their edge terms computed for a block of them at once.
+_SMALL = 64
+_BLOCK = 256
+# ``Rasterizer.pixels`` groups a draw's pixels by sub-triangle when it has at
+# most _GROUP_MAX of them and at least _GROUP_MIN_WIDTH varying components;
+# ``fragments`` takes a chunk with fewer than _FEW_RUNS runs of one sub-triangle
+# each without per-pixel gathers.
+_GROUP_MAX = 64
+_GROUP_MIN_WIDTH = 4
+_FEW_RUNS = 8
 
 
 @dataclass(frozen=True)
@@ -163,10 +183,16 @@ class _Edges:
     top_left: BoolArray  # (S, 3) whether edge k owns the centres on it
     abs_area: FloatArray  # (S,) |twice the signed area|
     box: npt.NDArray[np.int64]  # (S, 4) pixel-centre bounding box c0, c1, r0, r1 (inclusive)
-    exact: BoolArray  # (S,) every coordinate below _EXACT_LIMIT
+    moderate: BoolArray  # (S,) every coordinate below _EXACT_LIMIT
+    # (S,) moderate and on the snapping grid: every edge function is then an
+    # exact multiple of ``grid``, and every area too.
+    exact: BoolArray
+    grid: float  # 0.0 without snapping
 
 
-def _edges(x: FloatArray, y: FloatArray, width: int, height: int) -> _Edges:
+def _edges(
+    x: FloatArray, y: FloatArray, width: int, height: int, subpixel_bits: int | None
+) -> _Edges:
     """Vectorised triangle set-up on snapped window coordinates (S, 3) each."""
     x0, x1, x2 = x[:, 0], x[:, 1], x[:, 2]
     y0, y1, y2 = y[:, 0], y[:, 1], y[:, 2]
@@ -187,9 +213,19 @@ def _edges(x: FloatArray, y: FloatArray, width: int, height: int) -> _Edges:
     xa, ya = x[:, nxt], y[:, nxt]
     a = -s * (y[:, after] - ya)
     b = s * (x[:, after] - xa)
-    exact = (np.abs(x).max(axis=1, initial=0.0) < _EXACT_LIMIT) & (
-        np.abs(y).max(axis=1, initial=0.0) < _EXACT_LIMIT
-    )
+    # (Pixel centres are inside the viewport: its size bounds them.)
+    extent = np.maximum(np.abs(x).max(axis=1, initial=0.0), np.abs(y).max(axis=1, initial=0.0))
+    extent = np.maximum(extent, float(max(width, height)))
+    moderate = extent < _EXACT_LIMIT
+    if subpixel_bits is None:
+        exact, grid = np.zeros_like(moderate), 0.0
+    else:
+        # Coordinates are multiples of 2^-bits, pixel centres of 2^-1: edge
+        # functions are multiples of 2^-(f + bits), f = max(bits, 1), below
+        # 8 L^2 for coordinates below L: exact while that needs < 53 bits.
+        f = max(subpixel_bits, 1)
+        limit = min(_EXACT_LIMIT, 2.0 ** ((50 - f - subpixel_bits) // 2))
+        exact, grid = extent < limit, 2.0 ** -(f + subpixel_bits)
     return _Edges(
         keep=keep,
         x=x,
@@ -201,7 +237,9 @@ def _edges(x: FloatArray, y: FloatArray, width: int, height: int) -> _Edges:
         top_left=_is_top_left(a, b),
         abs_area=np.abs(area2),
         box=box,
+        moderate=moderate,
         exact=exact,
+        grid=grid,
     )
 
 
@@ -253,47 +291,53 @@ class _Scratch:
         self.e = np.empty((3, size))
         self.lam = np.empty((size, 3))
         self.z = np.empty(size)
+        self.inside = np.empty((3, size), dtype=bool)
         self.mask = np.empty(size, dtype=bool)
         self.test = np.empty(size, dtype=bool)
 
-
-def _inside(
-    e: list[FloatArray],
-    top_left: list[bool],
-    mask: BoolArray,
-    tmp: BoolArray,
-) -> BoolArray:
-    """Coverage from the three edge functions: ``E > 0``, or ``>= 0`` on a top-left edge."""
-    for k in range(3):
-        op = np.greater_equal if top_left[k] else np.greater
-        op(e[k], 0.0, out=mask if k == 0 else tmp)
-        if k:
-            mask &= tmp
-    return mask
+    def views(self, shape: tuple[int, int]) -> tuple[BoolArray, BoolArray]:
+        """The per-edge and combined coverage buffers for a strip of ``shape``."""
+        n = shape[0] * shape[1]
+        return self.inside[:, :n].reshape(3, *shape), self.mask[:n].reshape(shape)
 
 
 def _edge_functions(
-    px: FloatArray,
-    py: FloatArray,
-    a: list[float],
-    b: list[float],
-    xa: list[float],
-    ya: list[float],
-    out: FloatArray,
-) -> list[FloatArray]:
-    """E_k = a_k (p_x - x_a) + b_k (p_y - y_a) on the grid py x px (rows x cols).
+    px: FloatArray, py: FloatArray, coef: list[FloatArray], out: FloatArray
+) -> FloatArray:
+    """E_k = a_k (p_x - x_a) + b_k (p_y - y_a) on the grid py x px: (3, rows, cols).
 
+    ``coef`` is the triangle's a, b, x_a, y_a, (3, 1) columns over its edges.
     Exact in float64 for snapped coordinates of moderate size (few significant
-    bits); in any case the same operations as the per-pixel formula.
+    bits); in any case the same float operations as the per-pixel formula.
     """
-    shape = (py.size, px.size)
-    n = py.size * px.size
-    e = []
-    for k in range(3):
-        ek = out[k, :n].reshape(shape)
-        np.add((a[k] * (px - xa[k]))[None, :], (b[k] * (py - ya[k]))[:, None], out=ek)
-        e.append(ek)
+    a, b, xa, ya = coef
+    n_rows, n_cols = py.size, px.size
+    e = out[:, : n_rows * n_cols].reshape(3, n_rows, n_cols)
+    np.add(((px - xa) * a)[:, None, :], ((py - ya) * b)[:, :, None], out=e)
     return e
+
+
+def _inside(
+    e: FloatArray,
+    top_left: list[int],
+    inside: BoolArray,
+    mask: BoolArray,
+    threshold: FloatArray | None = None,
+) -> BoolArray:
+    """Coverage from the edge functions (3, rows, cols): every ``E > 0``, or
+    ``E >= 0`` on the edges listed in ``top_left``.
+
+    ``threshold`` (3, 1, 1), for edge functions that are exact multiples of a
+    grid g: 0 on the other edges and -g/2 on the top-left ones, where
+    ``E > -g/2`` is ``E >= 0`` (one comparison for the three edges)."""
+    if threshold is not None:
+        np.greater(e, threshold, out=inside)
+    else:
+        np.greater(e, 0.0, out=inside)
+        for k in top_left:
+            np.greater_equal(e[k], 0.0, out=inside[k])
+    np.logical_and.reduce(inside, axis=0, out=mask)
+    return mask
 
 
 def coverage(
@@ -308,32 +352,22 @@ def coverage(
     """
     xy = snap(np.asarray(window_xy, dtype=np.float64).reshape(3, 2), subpixel_bits)
     out = np.zeros((height, width), dtype=bool)
-    ed = _edges(xy[None, :, 0], xy[None, :, 1], width, height)
+    ed = _edges(xy[None, :, 0], xy[None, :, 1], width, height, subpixel_bits)
     if ed.keep.size == 0:
         return out
     px = np.arange(width, dtype=np.float64) + 0.5
     py = np.arange(height, dtype=np.float64) + 0.5
-    scratch = _Scratch(max(_STRIP_PIXELS, width))
+    sc = _Scratch(max(_STRIP_PIXELS, width))
     x, y, box = ed.x[0].tolist(), ed.y[0].tolist(), ed.box[0].tolist()
-    for ra, rb, ca, cb in _strips(x, y, box, bool(ed.exact[0])):
-        n = (rb - ra + 1) * (cb - ca + 1)
-        e = _edge_functions(
-            px[ca : cb + 1],
-            py[ra : rb + 1],
-            ed.a[0].tolist(),
-            ed.b[0].tolist(),
-            ed.xa[0].tolist(),
-            ed.ya[0].tolist(),
-            scratch.e,
+    top_left = [k for k in range(3) if ed.top_left[0, k]]
+    col = [ed.a[0, :, None], ed.b[0, :, None], ed.xa[0, :, None], ed.ya[0, :, None]]
+    threshold = np.where(ed.top_left[0], -0.5 * ed.grid, 0.0)[:, None, None]
+    for ra, rb, ca, cb in _strips(x, y, box, bool(ed.moderate[0])):
+        e = _edge_functions(px[ca : cb + 1], py[ra : rb + 1], col, sc.e)
+        views = sc.views(e.shape[1:])
+        out[ra : rb + 1, ca : cb + 1] = _inside(
+            e, top_left, *views, threshold if ed.exact[0] else None
         )
-        shape = (rb - ra + 1, cb - ca + 1)
-        mask = _inside(
-            e,
-            ed.top_left[0].tolist(),
-            scratch.mask[:n].reshape(shape),
-            scratch.test[:n].reshape(shape),
-        )
-        out[ra : rb + 1, ca : cb + 1] = mask
     return out
 
 
@@ -446,9 +480,10 @@ class _Draw:
     count: int
     n_triangles: int
     triangle: IntArray  # (S,) the draw's triangle of each sub-triangle
-    w: FloatArray  # (S, 3) clip w of the sub-triangle's vertices
+    w_planes: FloatArray  # (3, S) clip w of the sub-triangles' vertices
     clipped: dict[int, FloatArray]  # sub-triangle -> weights on the triangle's vertices
-    corners: list[FloatArray]  # per corner k: (T, K) varyings of vertex k of each triangle
+    corners: list[FloatArray]  # per corner k: (K, T) varyings of vertex k of each triangle
+    boxes: list[list[int]]  # (c0, c1, r0, r1) pixel-centre bounding box of each sub-triangle
     names: list[tuple[str, int]]  # varying name and width, in order
 
 
@@ -456,8 +491,9 @@ class Rasterizer:
     """The depth buffer of one pass and, per pixel, the winning fragment.
 
     ``draw`` rasterises one draw's triangles in order (LESS against what the
-    earlier draws and triangles left); afterwards ``owner``, ``primitive`` and
-    ``fragments`` report the winners.
+    earlier draws and triangles left); afterwards ``coverage``, ``primitive``,
+    ``pixels`` (a draw's) and ``fragments`` / ``barycentric`` (at some of
+    them) report the winners.
     """
 
     def __init__(self, width: int, height: int) -> None:
@@ -495,24 +531,27 @@ class Rasterizer:
             )
         win = to_window(sub_clip.reshape(-1, 4), self.width, self.height).reshape(-1, 3, 3)
         xy = snap(win[:, :, :2], subpixel_bits)
-        ed = _edges(xy[:, :, 0], xy[:, :, 1], self.width, self.height)
+        ed = _edges(xy[:, :, 0], xy[:, :, 1], self.width, self.height, subpixel_bits)
         keep = ed.keep
         # Per-vertex varyings of each triangle corner, side by side.
         names = [(name, v.shape[1]) for name, v in per_vertex.items()]
         if per_vertex:
             table = np.concatenate(list(per_vertex.values()), axis=1)
-            corners = [table[tris[:, k]] for k in range(3)]
+            corners = [np.ascontiguousarray(table[tris[:, k]].T) for k in range(3)]
         else:
-            corners = [np.empty((tris.shape[0], 0)) for _ in range(3)]
-        position = {int(old): new for new, old in enumerate(keep.tolist())}
+            corners = [np.empty((0, tris.shape[0])) for _ in range(3)]
+        # Clipped sub-triangles by their index among the kept ones.
+        kept_at = np.full(sub_clip.shape[0], -1)
+        kept_at[keep] = np.arange(keep.size)
         record = _Draw(
             base=self._n_sub,
             count=int(keep.size),
             n_triangles=int(tris.shape[0]),
             triangle=sub_tri[keep],
-            w=np.ascontiguousarray(sw[keep]),
-            clipped={position[i]: wts for i, wts in weights.items() if i in position},
+            w_planes=np.ascontiguousarray(sw[keep].T),
+            clipped={int(kept_at[i]): wts for i, wts in weights.items() if kept_at[i] >= 0},
             corners=corners,
+            boxes=ed.box.tolist(),
             names=names,
         )
         self._scan(ed, np.ascontiguousarray(win[keep, :, 2]), record.base)
@@ -526,49 +565,85 @@ class Rasterizer:
         px_all, py_all = self._px, self._py
         boxes = ed.box.tolist()
         xs, ys = ed.x.tolist(), ed.y.tolist()
-        a_l, b_l, xa_l, ya_l = ed.a.tolist(), ed.b.tolist(), ed.xa.tolist(), ed.ya.tolist()
-        tl_l, exact_l = ed.top_left.tolist(), ed.exact.tolist()
+        # (3, 1) columns per triangle: one ufunc call handles all three edges.
+        cols = [ed.a[:, :, None], ed.b[:, :, None], ed.xa[:, :, None], ed.ya[:, :, None]]
+        top_left = [[k for k in range(3) if tl[k]] for tl in ed.top_left.tolist()]
+        exact_l, moderate_l = ed.exact.tolist(), ed.moderate.tolist()
         abs_area = ed.abs_area.tolist()
+        # Per edge: 0, or -grid/2 where E >= 0 counts (exact triangles only).
+        thresholds = np.where(ed.top_left, -0.5 * ed.grid, 0.0)[:, :, None, None]
         # Lowest depth any fragment can get (rounding bound, see the docstring).
-        z_floor = (
-            np.maximum(z_ndc.min(axis=1), 0.0) - 1e-12 * (1.0 + np.abs(z_ndc).max(axis=1))
-        ).tolist()
+        z_lo, z_hi = z_ndc.min(axis=1), z_ndc.max(axis=1)
+        margin = 1e-12 * (1.0 + np.maximum(np.abs(z_lo), np.abs(z_hi)))
+        z_floor = (np.maximum(z_lo, 0.0) - margin).tolist()
+        # Depth strictly inside (0, 1) with room for rounding: clamping is a no-op.
+        inner = (ed.exact & (z_lo - margin > 0.0) & (z_hi + margin < 1.0)).tolist()
+        # Small boxes are one strip each; their per-column and per-row edge terms
+        # come from one computation per block of triangles (same operations).
+        size = ed.box[:, [1, 3]] - ed.box[:, [0, 2]] + 1
+        small = ((size <= _SMALL).all(axis=1) & (size.prod(axis=1) <= _STRIP_PIXELS)).tolist()
+        steps = np.arange(_SMALL)
+        col_terms = row_terms = np.empty((0, 3, _SMALL))
         for i in range(len(boxes)):
+            j = i % _BLOCK
+            if j == 0:
+                blk = slice(i, i + _BLOCK)
+                px = (ed.box[blk, 0, None] + steps).astype(np.float64) + 0.5
+                py = (ed.box[blk, 2, None] + steps).astype(np.float64) + 0.5
+                col_terms = (px[:, None, :] - ed.xa[blk, :, None]) * ed.a[blk, :, None]
+                row_terms = (py[:, None, :] - ed.ya[blk, :, None]) * ed.b[blk, :, None]
             zv = z_ndc[i]
             gid = base + i
-            a, b, xa, ya, tl = a_l[i], b_l[i], xa_l[i], ya_l[i], tl_l[i]
+            coef = [c[i] for c in cols]
+            tl = top_left[i]
             area = abs_area[i]
             exact = exact_l[i]
+            threshold = thresholds[i] if exact else None
             total = 0
             skipped: list[tuple[int, int, int, int]] = []
             single: tuple[int, int, float, int, FloatArray, FloatArray] | None = None
-            for ra, rb, ca, cb in _strips(xs[i], ys[i], boxes[i], exact):
+            c0, c1, r0, r1 = boxes[i]
+            strips = (
+                [(r0, r1, c0, c1)] if small[i] else _strips(xs[i], ys[i], boxes[i], moderate_l[i])
+            )
+            for ra, rb, ca, cb in strips:
                 d = depth[ra : rb + 1, ca : cb + 1]
                 if exact and z_floor[i] >= d.max():
                     skipped.append((ra, rb, ca, cb))  # nothing here can pass
                     continue
-                n_rows, n_cols = rb - ra + 1, cb - ca + 1
-                n = n_rows * n_cols
-                e = _edge_functions(px_all[ca : cb + 1], py_all[ra : rb + 1], a, b, xa, ya, sc.e)
-                shape = (n_rows, n_cols)
-                mask = _inside(e, tl, sc.mask[:n].reshape(shape), sc.test[:n].reshape(shape))
+                shape = d.shape
+                n = shape[0] * shape[1]
+                if small[i]:
+                    e = sc.e[:, :n].reshape(3, *shape)
+                    np.add(
+                        col_terms[j, :, None, : shape[1]], row_terms[j, :, : shape[0], None], out=e
+                    )
+                else:
+                    e = _edge_functions(px_all[ca : cb + 1], py_all[ra : rb + 1], coef, sc.e)
+                mask = _inside(e, tl, *sc.views(shape), threshold)
                 count = int(np.count_nonzero(mask))
                 if count == 0:
                     continue
-                lam = sc.lam[:n]
+                np.divide(e, area, out=e)  # lam = E / |area|
+                # (n, 3) rows for the matmul, at least two: NumPy computes a
+                # single row another way (see ``single`` for when it must).
+                m = max(n, 2)
+                lam = sc.lam[:m]
                 for k in range(3):
-                    np.divide(e[k], area, out=e[k])
-                np.stack(e, axis=-1, out=lam.reshape(n_rows, n_cols, 3))
-                z = np.matmul(lam, zv, out=sc.z[:n])
-                np.clip(z, 0.0, 1.0, out=z)
-                z2 = z.reshape(n_rows, n_cols)
+                    lam[:n, k] = e[k].reshape(n)
+                if n == 1:
+                    lam[1] = lam[0]
+                z = np.matmul(lam, zv, out=sc.z[:m])[:n]
+                if not inner[i]:
+                    z.clip(0.0, 1.0, out=z)
+                z2 = z.reshape(shape)
                 test = np.less(z2, d, out=sc.test[:n].reshape(shape))
                 test &= mask
                 if count == 1 and total == 0:
                     # Remember the pixel: if it stays the triangle's only one,
                     # its depth is redone the way a one-row matmul computes it.
                     at = int(np.flatnonzero(mask)[0])
-                    r, c = ra + at // n_cols, ca + at % n_cols
+                    r, c = ra + at // shape[1], ca + at % shape[1]
                     single = (
                         r,
                         c,
@@ -580,53 +655,37 @@ class Rasterizer:
                 total += count
                 np.copyto(d, z2, where=test)
                 np.copyto(winner[ra : rb + 1, ca : cb + 1], gid, where=test)
-                for k in range(3):
-                    np.copyto(lam_buf[k, ra : rb + 1, ca : cb + 1], e[k], where=test)
-            if total == 1 and skipped:
-                total += self._count(skipped, px_all, py_all, a, b, xa, ya, tl)
-            if total == 1 and single is not None:
-                r, c, d_old, w_old, lam_old, lam_row = single
-                depth[r, c], winner[r, c], lam_buf[:, r, c] = d_old, w_old, lam_old
-                z1 = float(np.clip(lam_row[None, :] @ zv, 0.0, 1.0)[0])
-                if z1 < d_old:
-                    depth[r, c], winner[r, c], lam_buf[:, r, c] = z1, gid, lam_row
+                np.copyto(lam_buf[:, ra : rb + 1, ca : cb + 1], e, where=test)
+            if total != 1 or single is None:
+                continue
+            if skipped and self._count(skipped, coef, tl) > 0:
+                continue  # more pixels, in strips the depth bound skipped
+            r, c, d_old, w_old, lam_old, lam_row = single
+            depth[r, c], winner[r, c], lam_buf[:, r, c] = d_old, w_old, lam_old
+            z1 = float(np.clip(lam_row[None, :] @ zv, 0.0, 1.0)[0])
+            if z1 < d_old:
+                depth[r, c], winner[r, c], lam_buf[:, r, c] = z1, gid, lam_row
 
     def _count(
-        self,
-        strips: list[tuple[int, int, int, int]],
-        px_all: FloatArray,
-        py_all: FloatArray,
-        a: list[float],
-        b: list[float],
-        xa: list[float],
-        ya: list[float],
-        tl: list[bool],
+        self, strips: list[tuple[int, int, int, int]], coef: list[FloatArray], tl: list[int]
     ) -> int:
-        """Covered pixels in strips that the depth bound skipped."""
+        """Covered pixels in ``strips`` (edge functions only)."""
         sc = self._scratch
         total = 0
         for ra, rb, ca, cb in strips:
-            shape = (rb - ra + 1, cb - ca + 1)
-            n = shape[0] * shape[1]
-            e = _edge_functions(px_all[ca : cb + 1], py_all[ra : rb + 1], a, b, xa, ya, sc.e)
-            mask = _inside(e, tl, sc.mask[:n].reshape(shape), sc.test[:n].reshape(shape))
-            total += int(np.count_nonzero(mask))
+            e = _edge_functions(self._px[ca : cb + 1], self._py[ra : rb + 1], coef, sc.e)
+            total += int(np.count_nonzero(_inside(e, tl, *sc.views(e.shape[1:]))))
         return total
-
-    @property
-    def draw_count(self) -> int:
-        return len(self._draws)
 
     def _table(self, values: list[npt.NDArray[Any]], dtype: type) -> npt.NDArray[Any]:
         # Pass-wide sub-triangle id -> value, with -1 (background) at the end so
         # that indexing with winner == -1 reads it.
-        parts = [np.asarray(v, dtype=dtype) for v in values]
+        parts: list[npt.NDArray[Any]] = [np.asarray(v, dtype=dtype) for v in values]
         return np.concatenate([*parts, np.array([-1], dtype=dtype)])
 
-    def owner(self) -> IntArray:
-        """(H, W) index of the draw that owns each pixel, -1 for background."""
-        table = self._table([np.full(r.count, d) for d, r in enumerate(self._draws)], np.intp)
-        result: IntArray = table[self._winner]
+    def coverage(self) -> BoolArray:
+        """(H, W) where any draw won."""
+        result: BoolArray = self._winner >= 0
         return result
 
     def primitive(self) -> npt.NDArray[np.int32]:
@@ -638,45 +697,115 @@ class Rasterizer:
         result: npt.NDArray[np.int32] = self._table(values, np.int32)[self._winner]
         return result
 
-    def fragments(self, draw: int, flat: IntArray) -> tuple[FloatArray, dict[str, FloatArray]]:
-        """Perspective-correct weights (P, 3) on the triangle's vertices and the
-        interpolated varyings of draw ``draw`` at pixels ``flat`` (row * width +
-        col), which that draw must own."""
+    def pixels(self, draw: int) -> IntArray:
+        """The pixels (row * width + col) that draw ``draw`` owns, in the order
+        to shade them: grouped by winning sub-triangle (row-major within one)
+        when the draw has a few, with several varyings, so that a chunk of them
+        has constant corner values (see ``fragments``); row-major otherwise."""
         rec = self._draws[draw]
-        n_pixels = self.width * self.height
-        everything = flat.size == n_pixels  # then flat is every pixel in order
         winner = self._winner.reshape(-1)
-        lam_all = self._lam.reshape(3, n_pixels)
-        sub = (winner if everything else winner[flat]) - rec.base
-        lam = np.empty((flat.size, 3))
+        width = self.width
+        if 1 < rec.count <= _GROUP_MAX and rec.corners[0].shape[0] >= _GROUP_MIN_WIDTH:
+            parts: list[IntArray] = []
+            for i, (c0, c1, r0, r1) in enumerate(rec.boxes):
+                box = self._winner[r0 : r1 + 1, c0 : c1 + 1]
+                local = np.flatnonzero(box == rec.base + i)
+                rows, cols = np.divmod(local, c1 - c0 + 1)
+                rows += r0
+                rows *= width
+                rows += cols
+                rows += c0
+                parts.append(rows)
+            return np.concatenate(parts)
+        if len(self._draws) == 1:
+            flat: IntArray = np.flatnonzero(winner >= 0)
+        else:
+            flat = np.flatnonzero((winner >= rec.base) & (winner < rec.base + rec.count))
+        return flat
+
+    def _weights(
+        self, rec: _Draw, flat: IntArray
+    ) -> tuple[list[FloatArray], npt.NDArray[np.int32], list[tuple[int, int, int]] | None]:
+        """Perspective-correct weights (three (P,) planes) on the vertices of the
+        winning triangle at pixels ``flat``, its sub-triangle (P,) and, when the
+        pixels are a few runs of one sub-triangle each, those runs (lo, hi, sub)."""
+        n = flat.size
+        sub: npt.NDArray[np.int32] = np.take(self._winner.reshape(-1), flat) - rec.base
+        lam_all = self._lam.reshape(3, -1)
+        pw: list[FloatArray] = [np.take(lam_all[k], flat) for k in range(3)]
+        cuts = np.flatnonzero(sub[1:] != sub[:-1]) + 1
+        runs: list[tuple[int, int, int]] | None = None
+        # Perspective-correct: divide by w, renormalise (the sum of the three,
+        # left to right), then express the weights on the original vertices.
+        if n and cuts.size < _FEW_RUNS:
+            bounds = [0, *cuts.tolist(), n]
+            runs = [(lo, hi, int(sub[lo])) for lo, hi in zip(bounds[:-1], bounds[1:], strict=False)]
+            for lo, hi, g in runs:
+                for k in range(3):
+                    part = pw[k][lo:hi]
+                    np.divide(part, rec.w_planes[k, g], out=part)
+        else:
+            for k in range(3):
+                pw[k] /= np.take(rec.w_planes[k], sub)
+        total = pw[0] + pw[1]
+        total += pw[2]
         for k in range(3):
-            lam[:, k] = lam_all[k] if everything else lam_all[k][flat]
-        # Perspective-correct: divide by w, renormalise, then express the
-        # weights on the original vertices (clip space is linear).
-        pw = lam / rec.w[sub]
-        pw /= pw.sum(axis=1, keepdims=True)
+            pw[k] /= total
         if rec.clipped:
-            is_clipped = np.zeros(rec.count + 1, dtype=bool)
+            is_clipped = np.zeros(rec.count, dtype=bool)
             is_clipped[list(rec.clipped)] = True
             at = np.flatnonzero(is_clipped[sub])
             if at.size:
                 order = at[np.argsort(sub[at], kind="stable")]
-                subs = sub[order]
-                cuts = np.flatnonzero(np.diff(subs)) + 1
+                cuts = np.flatnonzero(np.diff(sub[order])) + 1
                 for group in np.split(order, cuts):
-                    pw[group] = pw[group] @ rec.clipped[int(sub[group[0]])]
-        tri = rec.triangle[sub]
+                    rows = np.stack([pw[k][group] for k in range(3)], axis=1)
+                    rows = rows @ rec.clipped[int(sub[group[0]])]
+                    for k in range(3):
+                        pw[k][group] = rows[:, k]
+        return pw, sub, runs
+
+    def barycentric(self, draw: int, flat: IntArray) -> FloatArray:
+        """(P, 3) perspective-correct weights on the triangle's vertices at
+        pixels ``flat`` (row * width + col), which draw ``draw`` must own."""
+        pw, _, _ = self._weights(self._draws[draw], flat)
+        return np.stack(pw, axis=1)
+
+    def fragments(self, draw: int, flat: IntArray) -> dict[str, FloatArray]:
+        """The varyings of draw ``draw`` interpolated at pixels ``flat`` (row *
+        width + col), which that draw must own: name -> (P, k).
+
+        Each is a column-major view (the components are contiguous), which is
+        what the models' per-component arithmetic runs fastest on."""
+        rec = self._draws[draw]
         out: dict[str, FloatArray] = {}
-        if rec.names:
-            c0, c1, c2 = rec.corners
-            acc = pw[:, 0:1] * c0[tri]
-            acc += pw[:, 1:2] * c1[tri]
-            acc += pw[:, 2:3] * c2[tri]
-            start = 0
-            for name, k in rec.names:
-                out[name] = acc[:, start : start + k]
-                start += k
-        return pw, out
+        if not rec.names:
+            return out
+        pw, sub, runs = self._weights(rec, flat)
+        # w0 * v0 + w1 * v1 + w2 * v2 per component, as a (K, P) block.
+        if runs is not None:
+            # A few runs of one triangle each (see ``pixels``): its corner
+            # values are constants, no per-pixel gathers.
+            acc = np.empty((rec.corners[0].shape[0], flat.size))
+            for lo, hi, g in runs:
+                t = int(rec.triangle[g])
+                run = acc[:, lo:hi]
+                np.multiply(pw[0][lo:hi], rec.corners[0][:, t : t + 1], out=run)
+                for k in (1, 2):
+                    run += pw[k][lo:hi] * rec.corners[k][:, t : t + 1]
+        else:
+            tri = np.take(rec.triangle, sub)
+            acc = np.take(rec.corners[0], tri, axis=1)
+            acc *= pw[0]
+            for k in (1, 2):
+                term = np.take(rec.corners[k], tri, axis=1)
+                term *= pw[k]
+                acc += term
+        start = 0
+        for name, width in rec.names:
+            out[name] = acc[start : start + width].T
+            start += width
+        return out
 
 
 def rasterize(
@@ -696,9 +825,8 @@ def rasterize(
     r = Rasterizer(width, height)
     r.draw(clip, varyings, indices, subpixel_bits=subpixel_bits)
     primitive = r.primitive()
-    covered = primitive >= 0
+    covered = r.coverage()
     flat = np.flatnonzero(covered)
-    bary, out = r.fragments(0, flat)
     rows, cols = np.divmod(flat, width)
     return Raster(
         width=width,
@@ -708,6 +836,6 @@ def rasterize(
         depth=r.depth,
         rows=rows,
         cols=cols,
-        barycentric=bary,
-        varyings=out,
+        barycentric=r.barycentric(0, flat),
+        varyings=r.fragments(0, flat),
     )
