@@ -47,10 +47,40 @@ def reference_u8_float(ref: F64) -> F64:
     return np.clip(ref, 0.0, 1.0) * 255.0
 
 
-def edge_band(primitive: npt.NDArray[Any]) -> npt.NDArray[np.bool_]:
-    hi = _neighbourhood(primitive, "max")
-    lo = _neighbourhood(primitive, "min")
-    return np.asarray(hi != lo)
+def edge_band(
+    primitive: npt.NDArray[Any], triangles: npt.NDArray[Any] | None = None
+) -> npt.NDArray[np.bool_]:
+    """Pixels next to a discontinuity: a neighbour (3×3) shows another primitive.
+
+    With ``triangles`` (the vertex indices of every primitive id, (T, 3)), two
+    primitives that share a vertex are one continuous surface (the attributes
+    agree along the shared edge), so their border is not a discontinuity: only
+    silhouettes, occlusions and seams where the mesh duplicates vertices (a
+    cube's faces, a UV seam) are.  Without it, every primitive border counts."""
+    if triangles is None:
+        hi = _neighbourhood(primitive, "max")
+        lo = _neighbourhood(primitive, "min")
+        return np.asarray(hi != lo)
+    h, w = primitive.shape
+    pad = np.pad(primitive, 1, mode="edge")
+    tris = np.asarray(triangles)
+    band = np.zeros((h, w), dtype=bool)
+    for dy in range(3):
+        for dx in range(3):
+            if dy == 1 and dx == 1:
+                continue
+            q = pad[dy : dy + h, dx : dx + w]
+            differ = q != primitive
+            ys, xs = np.nonzero(differ)
+            a, b = primitive[ys, xs], q[ys, xs]
+            both = (a >= 0) & (b >= 0)
+            shared = np.zeros(a.shape, dtype=bool)
+            if both.any():
+                ta, tb = tris[a[both]], tris[b[both]]
+                shared[both] = (ta[:, :, None] == tb[:, None, :]).any(axis=(1, 2))
+            hit = ~shared
+            band[ys[hit], xs[hit]] = True
+    return band
 
 
 def tolerance_map(
@@ -100,6 +130,7 @@ def judge(
     sub_texel_bits: int | None = None,
     check_registration: bool = True,
     chain_gain: float = 0.0,
+    triangles: npt.NDArray[Any] | None = None,
 ) -> Judgement:
     """Judge ``out`` (and its repeat ``again``) against the float64 reference.
 
@@ -109,12 +140,13 @@ def judge(
     background, so coverage cannot be read back from the picture; the pixel
     test still sees a flip or shift there through the textured faces.
     ``chain_gain`` is the gain of the render-texture chain behind the frame
-    (0 for a single pass; see ``tolerance``)."""
+    (0 for a single pass; see ``tolerance``).  ``triangles`` lets the edge
+    band skip borders inside one continuous mesh (see ``edge_band``)."""
     ref8 = reference_u8_float(ref)
     o = out.astype(np.float64)
     err = np.abs(o - ref8)
     t_map = tolerance_map(ref8, tol, sub_texel_bits, chain_gain)
-    band = edge_band(primitive)
+    band = edge_band(primitive, triangles)
     interior = ~band
     over_interior = np.any(err > t_map, axis=-1) & interior
     # In the band: admissible if within T of any reference value around it.

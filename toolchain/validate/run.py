@@ -65,6 +65,7 @@ def _judge_one(index: int) -> tuple[dict[str, Any], dict[str, bytes], Any]:
         _JOB["tol"],
         bits,
         check_registration=s.name not in edges,
+        triangles=_JOB["triangles"][s.name],
         chain_gain=chain_gain(s),
     )
     base = f"images/{s.name}/{case}"
@@ -84,6 +85,22 @@ def _judge_one(index: int) -> tuple[dict[str, Any], dict[str, bytes], Any]:
     return update, case_images, j.band
 
 
+_JOB_PASSES: dict[str, Any] = {}  # scene -> its render passes, for the mesh connectivity
+
+
+def _triangles(job: list[RenderPass]) -> Any:
+    """Vertex indices of every primitive id of the pass whose edges are judged
+    (the scene pass), unique across its draws (as the reference numbers them)."""
+    import numpy as np
+
+    first = job[0]
+    out, base = [], 0
+    for d in first.draws:
+        out.append(np.asarray(d.indices, dtype=np.int64).reshape(-1, 3) + base)
+        base += max(len(v) for v in d.vertices.values()) if d.vertices else 0
+    return np.concatenate(out) if out else np.zeros((0, 3), dtype=np.int64)
+
+
 def _judge_all(
     tasks: list[Any], refs: dict[str, Any], edges: dict[str, Any], tol: Tolerance
 ) -> dict[tuple[str, str], Any]:  # noqa: E501
@@ -92,7 +109,12 @@ def _judge_all(
     import os
     from concurrent.futures import ProcessPoolExecutor
 
-    _JOB.update(tasks=tasks, refs=refs, edges=edges, tol=tol)
+    triangles = {}
+    for t in tasks:
+        job = t[0].name
+        if job not in triangles:
+            triangles[job] = _triangles(_JOB_PASSES[job])
+    _JOB.update(tasks=tasks, refs=refs, edges=edges, tol=tol, triangles=triangles)
     try:
         workers = min(len(tasks), os.cpu_count() or 1)
         if workers <= 1:
@@ -211,6 +233,7 @@ def run_validate(args: argparse.Namespace, config: Config) -> int:
             for case, _ in executor.CASES[b]:
                 if (s.name, case) in r.frames:
                     tasks.append((s, case, bits, r.frames[(s.name, case)]))
+    _JOB_PASSES.update(jobs)
     judged = _judge_all(tasks, refs, edges, tol)
     cases: list[dict[str, Any]] = []
     crosses: list[dict[str, Any]] = []

@@ -1,0 +1,45 @@
+"""The comparison's own rules, on hand-made images."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from toolchain.compare.judge import edge_band, judge
+
+
+def _quad_ids(h: int = 6, w: int = 6) -> np.ndarray:
+    """Two triangles split along the diagonal, background around them."""
+    ids = np.full((h, w), -1, dtype=np.int32)
+    for y in range(1, h - 1):
+        for x in range(1, w - 1):
+            ids[y, x] = 0 if x >= y else 1
+    return ids
+
+
+def test_edge_band_skips_borders_inside_one_connected_mesh() -> None:
+    ids = _quad_ids()
+    connected = np.array([[0, 1, 2], [0, 2, 3]])  # share the diagonal's vertices
+    separate = np.array([[0, 1, 2], [3, 4, 5]])  # same shape, duplicated vertices (a seam)
+    plain = edge_band(ids)
+    inner = (ids[1:-1, 1:-1] >= 0).all()
+    assert inner
+    # The silhouette is a band either way; the diagonal only when the triangles are not connected.
+    assert edge_band(ids, separate).sum() == plain.sum()
+    band = edge_band(ids, connected)
+    assert band.sum() < plain.sum()
+    assert not band[2, 3] and plain[2, 3]  # a pixel next to the diagonal, away from the silhouette
+    assert band[0, 0] and band[1, 1]  # the silhouette stays
+
+
+def test_judge_fails_a_seam_mistake_outside_the_band() -> None:
+    ids = _quad_ids()
+    ref = np.zeros((6, 6, 4))
+    ref[ids >= 0] = 0.5
+    out = np.round(np.clip(ref, 0, 1) * 255).astype(np.uint8)
+    assert judge(ref, ids, (0.0, 0.0, 0.0, 0.0), out, out.copy()).status == "pass"
+    bad = out.copy()
+    bad[2, 2] = 200  # a pixel on the diagonal of a continuous surface
+    j = judge(
+        ref, ids, (0.0, 0.0, 0.0, 0.0), bad, bad.copy(), triangles=np.array([[0, 1, 2], [0, 2, 3]])
+    )
+    assert j.status == "fail"
