@@ -39,6 +39,14 @@ _TOKEN = re.compile(
 )
 
 
+# C's binary operator precedence (higher binds tighter): #if expressions and
+# effect initialisers share it.
+BINARY_PRECEDENCE = {
+    "||": 1, "&&": 2, "|": 3, "^": 4, "&": 5, "==": 6, "!=": 6,
+    "<": 7, ">": 7, "<=": 7, ">=": 7, "<<": 8, ">>": 8, "+": 9, "-": 9, "*": 10, "/": 10, "%": 10,
+}  # fmt: skip
+
+
 class Token:
     __slots__ = ("kind", "text", "coord", "bol", "hide")
 

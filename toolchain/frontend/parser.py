@@ -13,7 +13,7 @@ import re
 
 from toolchain.diagnostics import Coord, LanternError
 from toolchain.frontend import ast
-from toolchain.frontend.lexer import EOF, IDENT, NUMBER, STRING, Token
+from toolchain.frontend.lexer import BINARY_PRECEDENCE, EOF, IDENT, NUMBER, STRING, Token
 
 MAX_DEPTH = 256  # bracket and expression nesting; deeper input is rejected, not recursed into
 
@@ -514,26 +514,7 @@ class Parser:
             return ast.Call(q.coord, "?:", [cond, a, b])
         return cond
 
-    _PREC = {
-        "||": 1,
-        "&&": 2,
-        "|": 3,
-        "^": 4,
-        "&": 5,
-        "==": 6,
-        "!=": 6,
-        "<": 7,
-        ">": 7,
-        "<=": 7,
-        ">=": 7,
-        "<<": 8,
-        ">>": 8,
-        "+": 9,
-        "-": 9,
-        "*": 10,
-        "/": 10,
-        "%": 10,
-    }
+    _PREC = BINARY_PRECEDENCE
 
     # binary : unary { BINOP unary }   (precedence climbing)
     def binary(self, min_prec: int, depth: int) -> ast.Expr:

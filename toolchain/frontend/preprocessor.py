@@ -24,7 +24,17 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from toolchain.diagnostics import Coord, LanternError
-from toolchain.frontend.lexer import EOF, IDENT, NEWLINE, NUMBER, PUNCT, STRING, Token, tokenize
+from toolchain.frontend.lexer import (
+    BINARY_PRECEDENCE,
+    EOF,
+    IDENT,
+    NEWLINE,
+    NUMBER,
+    PUNCT,
+    STRING,
+    Token,
+    tokenize,
+)
 from toolchain.frontend.source import SourceFile, read_source
 
 MAX_INCLUDE_DEPTH = 64
@@ -464,26 +474,7 @@ def _paste(tokens: list[Token]) -> list[Token]:
     return out
 
 
-_BINARY = {
-    "||": 1,
-    "&&": 2,
-    "|": 3,
-    "^": 4,
-    "&": 5,
-    "==": 6,
-    "!=": 6,
-    "<": 7,
-    ">": 7,
-    "<=": 7,
-    ">=": 7,
-    "<<": 8,
-    ">>": 8,
-    "+": 9,
-    "-": 9,
-    "*": 10,
-    "/": 10,
-    "%": 10,
-}
+_BINARY = BINARY_PRECEDENCE
 
 
 class _IfExpr:
