@@ -140,6 +140,27 @@ def nearest_border_color(rgba: tuple[float, float, float, float]) -> tuple[float
     return min(_STANDARD_BORDERS, key=lambda c: float(np.sum((np.asarray(c) - want) ** 2)))
 
 
+def _whole_image_regions(vk: Any, width: int, height: int) -> list[Any]:
+    """One buffer <-> image copy region covering a whole colour image, tightly packed.
+
+    The region embeds its sub-structs by value, so the returned list is all the
+    caller must keep alive until the copy command is recorded."""
+    layers = vk.VkImageSubresourceLayers(
+        aspectMask=vk.VK_IMAGE_ASPECT_COLOR_BIT, mipLevel=0, baseArrayLayer=0, layerCount=1
+    )
+    origin = vk.VkOffset3D(x=0, y=0, z=0)
+    extent = vk.VkExtent3D(width=width, height=height, depth=1)
+    region = vk.VkBufferImageCopy(
+        bufferOffset=0,
+        bufferRowLength=0,
+        bufferImageHeight=0,
+        imageSubresource=layers,
+        imageOffset=origin,
+        imageExtent=extent,
+    )
+    return [region]
+
+
 @dataclass
 class _Target:
     """A pass's attachments: colour image (frame or render texture) + its own depth."""
@@ -1050,21 +1071,8 @@ class VKEngine:
                 vk.VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT,
                 vk.VK_PIPELINE_STAGE_TRANSFER_BIT,
             )
-            layers = vk.VkImageSubresourceLayers(
-                aspectMask=vk.VK_IMAGE_ASPECT_COLOR_BIT, mipLevel=0, baseArrayLayer=0, layerCount=1
-            )
-            origin = vk.VkOffset3D(x=0, y=0, z=0)
-            extent = vk.VkExtent3D(width=tw, height=th, depth=1)
             # Row 0 first, tightly packed: row 0 = t 0 = D3D's v 0.
-            region = vk.VkBufferImageCopy(
-                bufferOffset=0,
-                bufferRowLength=0,
-                bufferImageHeight=0,
-                imageSubresource=layers,
-                imageOffset=origin,
-                imageExtent=extent,
-            )
-            regions = [region]
+            regions = _whole_image_regions(vk, tw, th)
             vk.vkCmdCopyBufferToImage(
                 cmd, staging, image, vk.VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, regions
             )
@@ -1083,20 +1091,7 @@ class VKEngine:
             self._record_pass(cmd, target, prepared)
 
         # The frame's render pass left its colour image in TRANSFER_SRC_OPTIMAL.
-        out_layers = vk.VkImageSubresourceLayers(
-            aspectMask=vk.VK_IMAGE_ASPECT_COLOR_BIT, mipLevel=0, baseArrayLayer=0, layerCount=1
-        )
-        out_origin = vk.VkOffset3D(x=0, y=0, z=0)
-        out_extent = vk.VkExtent3D(width=width, height=height, depth=1)
-        out_region = vk.VkBufferImageCopy(
-            bufferOffset=0,
-            bufferRowLength=0,
-            bufferImageHeight=0,
-            imageSubresource=out_layers,
-            imageOffset=out_origin,
-            imageExtent=out_extent,
-        )
-        out_regions = [out_region]
+        out_regions = _whole_image_regions(vk, width, height)
         vk.vkCmdCopyImageToBuffer(
             cmd, frame.image, vk.VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, readback, 1, out_regions
         )
