@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import re
 
-from toolchain.diagnostics import Coord, LanternError
+from toolchain.diagnostics import LanternError
 from toolchain.frontend import ast
 from toolchain.frontend.lexer import BINARY_PRECEDENCE, EOF, IDENT, NUMBER, STRING, Token
 
@@ -647,7 +647,3 @@ def parse(tokens: list[Token], file: str) -> ast.EffectAST:
 def stage_of(state: ast.State) -> str | None:
     lowered = state.name.lower()
     return {"vertexshader": "vert", "pixelshader": "frag"}.get(lowered)
-
-
-def coord_of(e: ast.Expr) -> Coord:
-    return e.coord

@@ -19,7 +19,6 @@ inside an expansion points at the line the user wrote.
 
 from __future__ import annotations
 
-from collections.abc import Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -140,7 +139,7 @@ class Preprocessor:
                 if active() and pending:
                     out.extend(self._expand(pending))
                     pending = []
-                self._directive(src, line, conds, out, active)
+                self._directive(src, line, conds, out)
             elif active():
                 pending.extend(line)
         if pending:
@@ -154,15 +153,13 @@ class Preprocessor:
         line: list[Token],
         conds: list[list[object]],
         out: list[Token],
-        active_fn: object,
-    ) -> None:  # noqa: E501
+    ) -> None:
         hash_tok = line[0]
         if len(line) == 1:
             return  # the null directive
         name_tok = line[1]
         name = name_tok.text
         args = line[2:]
-        outer_active = all(bool(c[0]) for c in conds[:-1]) if conds else True
         is_active = all(bool(c[0]) for c in conds)
         if name in ("if", "ifdef", "ifndef"):
             if not is_active:
@@ -198,7 +195,6 @@ class Preprocessor:
             top[0] = value
             top[1] = value
             return
-        del outer_active
         if not is_active:
             return
         if name == "define":
@@ -584,7 +580,3 @@ class _IfExpr:
             return 0
         finally:
             self.depth -= 1
-
-
-def iter_tokens(pp: Preprocessed) -> Iterator[Token]:
-    yield from pp.tokens
