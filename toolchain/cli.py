@@ -15,6 +15,7 @@ from pathlib import Path
 from typing import NoReturn
 
 from toolchain import __version__
+from toolchain.build.options import BuildOptions
 from toolchain.diagnostics import (
     Diagnostic,
     EnvironmentProblem,
@@ -40,6 +41,27 @@ def _common(p: argparse.ArgumentParser) -> None:
     )
 
 
+def _defines(p: argparse.ArgumentParser) -> None:
+    p.add_argument(
+        "--define",
+        "-D",
+        action="append",
+        default=[],
+        metavar="NAME[=VALUE]",
+        help="predefine a macro, as fxc /D does (repeatable)",
+    )
+
+
+def _options(args: argparse.Namespace, base: BuildOptions) -> BuildOptions:
+    from toolchain.build.options import parse_define
+
+    try:
+        extra = dict(parse_define(d) for d in args.define)
+    except ValueError as exc:
+        raise EnvironmentProblem(f"--define: {exc}", "FX9000") from None
+    return base.with_defines(extra)
+
+
 def make_parser() -> argparse.ArgumentParser:
     parser = _Parser(prog="lantern", description=__doc__.splitlines()[0] if __doc__ else None)
     parser.add_argument("--version", action="version", version=f"lantern {__version__}")
@@ -48,14 +70,17 @@ def make_parser() -> argparse.ArgumentParser:
     b.add_argument(
         "--jobs", "-j", type=int, default=None, help="parallel tool processes (default: cores)"
     )
+    _defines(b)
     _common(b)
     c = sub.add_parser("check", help="exit 1 if generated/ differs from what build would write")
     c.add_argument("--jobs", "-j", type=int, default=None)
+    _defines(c)
     _common(c)
     k = sub.add_parser("compile", help="compile one effect from anywhere into DIR")
     k.add_argument("file", type=Path)
     k.add_argument("--out", required=True, type=Path)
     k.add_argument("--jobs", "-j", type=int, default=None)
+    _defines(k)
     _common(k)
     v = sub.add_parser("validate", help="render the scenes on gl, vk and ref and write the report")
     v.add_argument("scenes", nargs="*", metavar="SCENE")
@@ -115,7 +140,7 @@ def _dispatch(args: argparse.Namespace) -> int:
         return _compile(args)
     config = load_config()
     if args.command in ("build", "check"):
-        return _build_or_check(args, config.source, config.output)
+        return _build_or_check(args, config.source, config.output, _options(args, config.build))
     if args.command == "scenes":
         from toolchain.scenes.loader import list_scenes
 
@@ -133,7 +158,9 @@ def _dispatch(args: argparse.Namespace) -> int:
     raise EnvironmentProblem(f"unknown command {args.command}", "FX9000")
 
 
-def _build_or_check(args: argparse.Namespace, source: Path, output: Path) -> int:
+def _build_or_check(
+    args: argparse.Namespace, source: Path, output: Path, options: BuildOptions
+) -> int:
     from toolchain.build import builder
     from toolchain.frontend.source import display_path
 
@@ -142,10 +169,10 @@ def _build_or_check(args: argparse.Namespace, source: Path, output: Path) -> int
     if not source.is_dir():
         raise EnvironmentProblem(f"source folder {display_path(source)} does not exist", "FX9011")
     if args.command == "build":
-        plan, changed = builder.build(source, output, args.jobs)
+        plan, changed = builder.build(source, output, args.jobs, options)
         if plan.diagnostics:
             raise LanternError(plan.diagnostics)
-        _emit([], args.format, args.sarif)
+        _emit(plan.warnings, args.format, args.sarif)
         if args.format != "json":
             out = display_path(output)
             n = len(builder.effect_files(source))
@@ -157,7 +184,7 @@ def _build_or_check(args: argparse.Namespace, source: Path, output: Path) -> int
             for rel in changed:
                 print(f"  {out}/{rel}", file=sys.stderr)
         return 0
-    plan, diff = builder.check(source, output, args.jobs)
+    plan, diff = builder.check(source, output, args.jobs, options)
     if plan.diagnostics:
         raise LanternError(plan.diagnostics)
     out = display_path(output)
@@ -166,7 +193,7 @@ def _build_or_check(args: argparse.Namespace, source: Path, output: Path) -> int
     problems += [(f"{out}/{r}", "extra") for r in diff.extra]
     from toolchain.diagnostics import Coord
 
-    diags = [
+    diags = plan.warnings + [
         Diagnostic(Coord(path, 1, 1), f"{kind}: run `lantern build`", "FX0001")
         for path, kind in problems
     ]
@@ -182,10 +209,11 @@ def _compile(args: argparse.Namespace) -> int:
     path: Path = args.file
     if not path.is_file():
         raise EnvironmentProblem(f"{path}: no such file", "FX9011")
-    plan, changed = builder.build_one(path.resolve(), args.out.resolve(), args.jobs)
+    options = _options(args, BuildOptions())
+    plan, changed = builder.build_one(path.resolve(), args.out.resolve(), args.jobs, options)
     if plan.diagnostics:
         raise LanternError(plan.diagnostics)
-    _emit([], args.format, args.sarif)
+    _emit(plan.warnings, args.format, args.sarif)
     print(
         f"lantern: {path} compiled into {args.out}/ ({len(changed)} file(s) written)",
         file=sys.stderr,

@@ -2,7 +2,9 @@
 
 Keys (all optional): ``source`` (default ``hlsl``), ``output`` (default
 ``generated``), ``scenes`` (default ``<source>/scenes``), ``report``
-(default ``build/report``).  Paths are relative to the pyproject's folder.
+(default ``build/report``); paths are relative to the pyproject's folder.
+``targets`` (a list from ``build.options.TARGETS``, default all) and
+``defines`` (a table of macro values) make the ``BuildOptions``.
 """
 
 from __future__ import annotations
@@ -11,6 +13,7 @@ import tomllib
 from dataclasses import dataclass
 from pathlib import Path
 
+from toolchain.build.options import TARGETS, BuildOptions
 from toolchain.diagnostics import EnvironmentProblem
 
 
@@ -21,6 +24,7 @@ class Config:
     output: Path
     scenes: Path
     report: Path
+    build: BuildOptions = BuildOptions()
 
 
 def find_project(start: Path) -> Path:
@@ -47,10 +51,13 @@ def load_config(start: Path | None = None) -> Config:
             raise EnvironmentProblem(f"{pyproject}: [tool.lantern] must be a table", "FX9010")
         settings = section
     for key, value in settings.items():
+        if key in ("targets", "defines"):
+            continue
         if key not in ("source", "output", "scenes", "report"):
             raise EnvironmentProblem(f"{pyproject}: unknown key tool.lantern.{key}", "FX9010")
         if not isinstance(value, str):
             raise EnvironmentProblem(f"{pyproject}: tool.lantern.{key} must be a string", "FX9010")
+    build = _build_options(pyproject, settings)
     source = root / str(settings.get("source", "hlsl"))
     return Config(
         root=root,
@@ -59,4 +66,32 @@ def load_config(start: Path | None = None) -> Config:
         scenes=root
         / str(settings.get("scenes", Path(str(settings.get("source", "hlsl"))) / "scenes")),
         report=root / str(settings.get("report", "build/report")),
+        build=build,
+    )
+
+
+def _build_options(pyproject: Path, settings: dict[str, object]) -> BuildOptions:
+    targets = settings.get("targets", list(TARGETS))
+    if (
+        not isinstance(targets, list)
+        or not targets
+        or not all(isinstance(t, str) and t in TARGETS for t in targets)
+    ):
+        raise EnvironmentProblem(
+            f"{pyproject}: tool.lantern.targets must be a non-empty list from "
+            f"{', '.join(repr(t) for t in TARGETS)}",
+            "FX9010",
+        )
+    defines = settings.get("defines", {})
+    if not isinstance(defines, dict) or not all(
+        k.isidentifier() and isinstance(v, (str, int, float)) and not isinstance(v, bool)
+        for k, v in defines.items()
+    ):
+        raise EnvironmentProblem(
+            f"{pyproject}: tool.lantern.defines must be a table of NAME = \"value\" (or a number)",
+            "FX9010",
+        )
+    return BuildOptions(
+        tuple(t for t in TARGETS if t in targets),
+        tuple(sorted((k, str(v)) for k, v in defines.items())),
     )

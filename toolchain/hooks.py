@@ -95,12 +95,12 @@ def fx_check(args: argparse.Namespace, config: Config, emit: Emit) -> int:
     from toolchain.build import builder
     from toolchain.frontend.source import display_path
 
-    plan, changed = builder.build(config.source, config.output, jobs)
+    plan, changed = builder.build(config.source, config.output, jobs, config.build)
     if plan.diagnostics:
         raise LanternError(plan.diagnostics)
     out = display_path(config.output)
     if not changed:
-        emit([])
+        emit(plan.warnings)
         if args.format != "json":
             n = len(builder.effect_files(config.source))
             _say(f"fx-check: {n} effect(s), {len(plan.compiled)} compiled, {out}/ up to date")
@@ -120,9 +120,9 @@ def fx_check(args: argparse.Namespace, config: Config, emit: Emit) -> int:
             )
         )
     if args.format == "text":
-        emit([])
+        emit(plan.warnings)
     else:
-        emit(diags)
+        emit(plan.warnings + diags)
     if args.format != "json":
         _say(
             f"fx-check: {out}/ was out of date ({len(plan.compiled)} effect(s) compiled); "
@@ -178,7 +178,7 @@ def fx_render(args: argparse.Namespace, config: Config, emit: Emit) -> int:
     from toolchain.frontend.source import display_path
     from toolchain.scenes.loader import load_scenes, scene_files
 
-    plan, diff = builder.check(config.source, config.output, jobs)
+    plan, diff = builder.check(config.source, config.output, jobs, config.build)
     if plan.diagnostics:
         raise LanternError(plan.diagnostics)
     out = display_path(config.output)

@@ -26,6 +26,7 @@ from typing import TYPE_CHECKING, Any
 
 from toolchain import __version__
 from toolchain.build import manifest as mf
+from toolchain.build.options import BuildOptions
 from toolchain.compile import tools
 from toolchain.diagnostics import Coord, Diagnostic, LanternError
 from toolchain.frontend.source import display_path
@@ -43,6 +44,7 @@ class Plan:
     expected: dict[str, bytes] = field(default_factory=dict)  # path under output -> content
     compiled: list[str] = field(default_factory=list)  # effects that needed compiling
     diagnostics: list[Diagnostic] = field(default_factory=list)
+    warnings: list[Diagnostic] = field(default_factory=list)  # never fail a build
 
 
 @dataclass
@@ -100,13 +102,13 @@ def _compile_effect(
     source: Path,
     fingerprint: str,
     versions: dict[str, str],
-    jobs: int,
-) -> tuple[dict[str, Any], dict[str, bytes]]:  # noqa: E501
+    options: BuildOptions,
+) -> tuple[dict[str, Any], dict[str, bytes]]:
     from toolchain.compile.pipeline import compile_pass
     from toolchain.frontend.effect import load_effect
     from toolchain.translate.unit import translate_pass
 
-    effect = load_effect(path, source, __version__)
+    effect = load_effect(path, source, __version__, dict(options.defines))
     names = [f.name for f in effect.pp.files]
     digest = input_hash(source, names, fingerprint, versions) or ""
     units: dict[tuple[str, str], dict[str, Unit]] = {}
@@ -126,7 +128,7 @@ def _compile_effect(
     def work(key: tuple[str, str]) -> PassOutput:
         t = techniques[key[0]]
         p = next(p for p in t.passes if p.name == key[1])
-        return compile_pass(effect, t, p, units[key])
+        return compile_pass(effect, t, p, units[key], options.dialects)
 
     with ThreadPoolExecutor(max_workers=max(1, len(keys))) as pool:
         results = list(pool.map(_capture(work), keys))
@@ -141,12 +143,13 @@ def _compile_effect(
     files: dict[str, bytes] = {}
     for (tname, pname), (out, _) in outputs.items():
         for stage in ("vert", "frag"):
-            paths = mf.stage_files(effect.name, tname, pname, stage)
+            paths = mf.stage_files(effect.name, tname, pname, stage, out.kinds(options))
             files[paths["hlsl"]] = out.hlsl[stage].encode()
-            files[paths["spv"]] = out.spirv[stage]
+            if "spv" in paths:
+                files[paths["spv"]] = out.spirv[stage]
             for dialect, text in out.glsl.items():
                 files[paths[dialect]] = text[stage].encode()
-    return mf.effect_entry(effect, digest, outputs, files), files
+    return mf.effect_entry(effect, digest, outputs, files, options), files
 
 
 def _capture(fn: Any) -> Any:
@@ -159,7 +162,9 @@ def _capture(fn: Any) -> Any:
     return run
 
 
-def plan(source: Path, output: Path, jobs: int | None = None) -> Plan:
+def plan(
+    source: Path, output: Path, jobs: int | None = None, options: BuildOptions = BuildOptions()
+) -> Plan:
     """What the output folder should contain.  Compiles only effects whose hash changed."""
     jobs = jobs or os.cpu_count() or 1
     result = Plan()
@@ -177,7 +182,7 @@ def plan(source: Path, output: Path, jobs: int | None = None) -> Plan:
     old = _read_manifest(output).get("effects")
     old_effects: dict[str, Any] = old if isinstance(old, dict) else {}
     versions = tools.versions()
-    fingerprint = _fingerprint()
+    fingerprint = _fingerprint() + options.key()
     entries: dict[str, Any] = {}
     todo: list[Path] = []
     for path in paths:
@@ -192,7 +197,7 @@ def plan(source: Path, output: Path, jobs: int | None = None) -> Plan:
     # The biggest effects first, so the last one to finish is a small one.
     order = sorted(todo, key=lambda p: -p.stat().st_size)
     with ThreadPoolExecutor(max_workers=max(1, len(todo))) as pool:
-        compile_one = _capture(lambda p: _compile_effect(p, source, fingerprint, versions, jobs))
+        compile_one = _capture(lambda p: _compile_effect(p, source, fingerprint, versions, options))
         done = dict(zip(order, pool.map(compile_one, order), strict=True))
     results = [done[p] for p in todo]
     for path, (res, error) in zip(todo, results, strict=True):
@@ -202,8 +207,10 @@ def plan(source: Path, output: Path, jobs: int | None = None) -> Plan:
             continue
         entries[path.stem], files = res
         result.expected.update(files)
+    for entry in entries.values():
+        result.warnings.extend(mf.warnings_of(entry, lambda n: display_path(source / n)))
     if not result.diagnostics:
-        doc = mf.manifest(__version__, versions, entries)
+        doc = mf.manifest(__version__, versions, entries, options)
         result.expected[MANIFEST] = mf.dumps(doc).encode()
     return result
 
@@ -320,23 +327,29 @@ def apply(p: Plan, output: Path, diff: Difference) -> list[str]:
     return changed
 
 
-def build(source: Path, output: Path, jobs: int | None = None) -> tuple[Plan, list[str]]:
+def build(
+    source: Path, output: Path, jobs: int | None = None, options: BuildOptions = BuildOptions()
+) -> tuple[Plan, list[str]]:
     with build_lock(output):
-        p = plan(source, output, jobs)
+        p = plan(source, output, jobs, options)
         if p.diagnostics:
             return p, []
         diff = compare(p, output)
         return p, apply(p, output, diff) if diff else []
 
 
-def check(source: Path, output: Path, jobs: int | None = None) -> tuple[Plan, Difference]:
-    p = plan(source, output, jobs)
+def check(
+    source: Path, output: Path, jobs: int | None = None, options: BuildOptions = BuildOptions()
+) -> tuple[Plan, Difference]:
+    p = plan(source, output, jobs, options)
     if p.diagnostics:
         return p, Difference([], [], [])
     return p, compare(p, output)
 
 
-def build_one(path: Path, output: Path, jobs: int | None = None) -> tuple[Plan, list[str]]:
+def build_one(
+    path: Path, output: Path, jobs: int | None = None, options: BuildOptions = BuildOptions()
+) -> tuple[Plan, list[str]]:
     """``lantern compile``: one effect, its folder as the source root, into ``output``."""
     source = path.parent
     with build_lock(output):
@@ -345,14 +358,15 @@ def build_one(path: Path, output: Path, jobs: int | None = None) -> tuple[Plan, 
         tools.set_parallelism(jobs or os.cpu_count() or 1)
         try:
             entry, files = _compile_effect(
-                path, source, _fingerprint(), versions, jobs or os.cpu_count() or 1
+                path, source, _fingerprint() + options.key(), versions, options
             )
         except LanternError as exc:
             result.diagnostics.extend(exc.diagnostics)
             return result, []
         result.expected.update(files)
+        result.warnings.extend(mf.warnings_of(entry, lambda n: display_path(source / n)))
         result.expected[MANIFEST] = mf.dumps(
-            mf.manifest(__version__, versions, {path.stem: entry})
+            mf.manifest(__version__, versions, {path.stem: entry}, options)
         ).encode()
         diff = compare(result, output)
         # Only this effect's files are ours to remove in a folder chosen by the user.

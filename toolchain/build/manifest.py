@@ -17,12 +17,14 @@ Schema (version 1)::
                         "size", "matrix_layout", "default", "annotations"}],
           "textures": [{"name", "type", "annotations"}],
           "samplers": [{"name", "type", "register", "binding", "texture", "states"}],
+          "warnings": [{"file", "line", "col", "code", "message"}],   # only when any
           "techniques": [{"name", "annotations", "passes": [{
               "name", "annotations", "render_states": [[state, value]],
               "vertex_inputs": [{"semantic", "location", "name", "type"}],
               "varyings": [{"semantic", "location", "name", "type"}],
               "outputs": [{"semantic", "location", "name"}],
-              "stages": {"vert"|"frag": {"profile", "entry", "compile_args",
+              "skipped_dialects": {dialect: why},    # only when a pass skips one
+              "stages": {"vert"|"frag": {"builtin"?, "profile", "entry", "compile_args",
                           "files": {"hlsl"|"spv"|dialect: {"path", "sha256"}}}}}]}]
         }
       }
@@ -40,14 +42,17 @@ from __future__ import annotations
 
 import hashlib
 import json
+from collections.abc import Callable
 from typing import TYPE_CHECKING, Any
 
 from toolchain.compile.conventions import CONVENTIONS
 from toolchain.compile.dialects import DIALECTS
 from toolchain.compile.spirv import BLOCK_INSTANCE_NAME, Member
+from toolchain.diagnostics import Coord, Diagnostic
 from toolchain.translate.semantics import block_member, components
 
 if TYPE_CHECKING:  # the no-op check path reads manifests without the compiler
+    from toolchain.build.options import BuildOptions
     from toolchain.compile.pipeline import PassOutput
     from toolchain.frontend.effect import Effect
     from toolchain.translate.unit import Unit
@@ -64,12 +69,14 @@ def dumps(data: Any) -> str:
     return json.dumps(data, indent=2, sort_keys=True, ensure_ascii=False) + "\n"
 
 
-def stage_files(effect: str, technique: str, pass_: str, stage: str) -> dict[str, str]:
-    """Output file of each artefact of a stage, relative to the output folder."""
+def stage_files(
+    effect: str, technique: str, pass_: str, stage: str, kinds: list[str]
+) -> dict[str, str]:
+    """Output file of each artefact of a stage (``kinds``: "hlsl", "spv" and
+    dialect ids), relative to the output folder."""
     base = f"{effect}/{technique}/{pass_}/{stage}"
-    files = {"hlsl": f"{base}.hlsl", "spv": f"{base}.spv"}
-    files.update({d: f"{base}.{d}.glsl" for d in DIALECTS})
-    return files
+    names = {"hlsl": f"{base}.hlsl", "spv": f"{base}.spv"}
+    return {k: names.get(k, f"{base}.{k}.glsl") for k in kinds}
 
 
 def _element_size(type_name: str, row_major: bool) -> int:
@@ -97,7 +104,8 @@ def effect_entry(
     input_hash: str,
     passes: dict[tuple[str, str], tuple[PassOutput, dict[str, Unit]]],
     files: dict[str, bytes],
-) -> dict[str, Any]:  # noqa: E501
+    options: BuildOptions,
+) -> dict[str, Any]:
     from toolchain.frontend import ast
     from toolchain.frontend.effect import annotation_values, render_value
     from toolchain.frontend.parser import TEXTURE_TYPES
@@ -133,6 +141,7 @@ def effect_entry(
                 else None,
                 "default": u.default,
                 "annotations": u.annotations,
+                **({"builtin": u.builtin} if u.builtin else {}),
             }
         )
     block_size = (block_size + 15) // 16 * 16
@@ -161,8 +170,9 @@ def effect_entry(
             fparams = units["frag"].params
             stages = {}
             for stage, st in p.stages.items():
-                paths = stage_files(effect.name, t.name, p.name, stage)
+                paths = stage_files(effect.name, t.name, p.name, stage, out.kinds(options))
                 stages[stage] = {
+                    **({"builtin": st.builtin} if st.builtin else {}),
                     "profile": st.profile,
                     "entry": st.entry.name,
                     "compile_args": [render_value(a) for a in st.args],
@@ -199,10 +209,11 @@ def effect_entry(
                         if w.direction == "out"
                     ],
                     "stages": stages,
+                    **({"skipped_dialects": out.skipped} if out.skipped else {}),
                 }
             )
         techniques.append({"name": t.name, "annotations": t.annotations, "passes": tpasses})
-    return {
+    entry: dict[str, Any] = {
         "source": effect.pp.files[0].name,
         "includes": [f.name for f in effect.pp.files[1:]],
         "input_hash": input_hash,
@@ -219,16 +230,53 @@ def effect_entry(
         "samplers": samplers,
         "techniques": techniques,
     }
+    if effect.warnings:
+        entry["warnings"] = _warnings(effect)
+    return entry
+
+
+def _warnings(effect: Effect) -> list[dict[str, Any]]:
+    """The effect's warnings with each file named under the source root, as the
+    manifest must not depend on the directory lantern ran in."""
+    names = {f.display: f.name for f in effect.pp.files}
+    out = []
+    for w in sorted(set(effect.warnings), key=lambda d: (d.coord, d.code, d.message)):
+        out.append(
+            {
+                "file": names.get(w.coord.file, w.coord.file),
+                "line": w.coord.line,
+                "col": w.coord.col,
+                "code": w.code,
+                "message": w.message,
+            }
+        )
+    return out
+
+
+def warnings_of(entry: dict[str, Any], display: Callable[[str], str]) -> list[Diagnostic]:
+    """The warnings an effect's manifest entry records; ``display`` turns a
+    source-root path into the path diagnostics show."""
+    return [
+        Diagnostic(Coord(display(w["file"]), w["line"], w["col"]), w["message"], w["code"], "warning")
+        for w in entry.get("warnings", [])
+    ]
 
 
 def manifest(
-    version: str, tool_versions: dict[str, str], effects: dict[str, Any]
+    version: str, tool_versions: dict[str, str], effects: dict[str, Any], options: BuildOptions
 ) -> dict[str, Any]:
-    return {
+    doc = {
         "schema": SCHEMA,
         "toolchain": {"name": "lantern", "version": version},
         "tools": tool_versions,
         "conventions": CONVENTIONS,
-        "dialects": {d: {"label": v[0], "spirv_cross": v[1]} for d, v in DIALECTS.items()},
+        "dialects": {
+            d: {"label": v[0], "spirv_cross": v[1]}
+            for d, v in DIALECTS.items()
+            if d in options.dialects
+        },
         "effects": {k: effects[k] for k in sorted(effects)},
     }
+    if not options.keeps_spirv:
+        doc["targets"] = list(options.targets)  # only when not every output is kept
+    return doc

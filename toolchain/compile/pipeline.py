@@ -13,6 +13,13 @@ re-validated by glslang like everything else:
 * GLSL ES 100 has no array constructors, so the constant arrays SPIRV-Cross
   writes as ``const T name[N] = T[](...)`` (an HLSL ``static const`` table)
   become plain globals filled element by element at the start of ``main``.
+* GLSL ES 100 has no non-square matrices, yet SPIRV-Cross writes one where
+  HLSL truncates a matrix in ``mul`` (``mul(normal, World)`` with a float3
+  normal is a float3x4 product): ``matCxR(c0, ..) * v`` becomes the same
+  product in ``mat4``, the columns padded with zeros and ``v`` with a zero
+  (``es100_square_products``).  What is left (a non-square value the text
+  edit cannot reach) makes ES 100 fail for that pass, and the pass then skips
+  that optional dialect with a warning (see ``compile_pass``).
 * GLSL ES 100 has no ``gl_FragDepth``: a pixel shader writing ``DEPTH`` uses
   ``gl_FragDepthEXT`` of ``GL_EXT_frag_depth``, as SPIRV-Cross does not.
 * A GLSL 120 vertex shader calling ``texture2DLod`` (``tex2Dlod``) gets
@@ -28,6 +35,7 @@ import tempfile
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from toolchain.compile import spirv, tools
 from toolchain.compile.dialects import DIALECTS
@@ -35,6 +43,9 @@ from toolchain.compile.spirv import Reflection
 from toolchain.diagnostics import Coord, Diagnostic, LanternError
 from toolchain.frontend.effect import Effect, PassModel, TechniqueModel
 from toolchain.translate.unit import Unit
+
+if TYPE_CHECKING:
+    from toolchain.build.options import BuildOptions
 
 STAGE_WORD = {"vert": "vertex", "frag": "pixel"}
 WRAPPER_FILE = "lantern-wrapper"  # the #line name of the generated entry wrapper
@@ -50,6 +61,11 @@ class PassOutput:
     spirv: dict[str, bytes]
     glsl: dict[str, dict[str, str]]  # dialect -> stage -> source
     reflection: dict[str, Reflection] = field(default_factory=dict)
+    skipped: dict[str, str] = field(default_factory=dict)  # optional dialect -> why not
+
+    def kinds(self, options: BuildOptions) -> list[str]:
+        """The files each stage of this pass has: the unit, the SPIR-V if kept, the dialects."""
+        return ["hlsl", *(["spv"] if options.keeps_spirv else []), *self.glsl]
 
 
 def _where(
@@ -60,7 +76,11 @@ def _where(
 
 
 def compile_pass(
-    effect: Effect, t: TechniqueModel, p: PassModel, units: dict[str, Unit]
+    effect: Effect,
+    t: TechniqueModel,
+    p: PassModel,
+    units: dict[str, Unit],
+    dialects: tuple[str, ...] = tuple(DIALECTS),
 ) -> PassOutput:
     out = PassOutput({s: u.text for s, u in units.items()}, {}, {})
     with (
@@ -81,14 +101,36 @@ def compile_pass(
             out.reflection[stage] = spirv.reflect(spv[stage])
         _check_varyings(effect, t, p, out)
 
-        def dialect_outputs(dialect: str) -> dict[str, str]:
-            texts = {s: _cross(effect, t, p, s, dialect, work) for s in units}
-            _revalidate(effect, t, p, dialect, texts, work)
+        def dialect_outputs(dialect: str) -> dict[str, str] | LanternError:
+            try:
+                texts = {s: _cross(effect, t, p, s, dialect, work) for s in units}
+                _revalidate(effect, t, p, dialect, texts, work)
+            except LanternError as exc:
+                if dialect not in OPTIONAL_DIALECTS:
+                    raise
+                return exc
             return texts
 
-        for dialect, texts in zip(DIALECTS, pool.map(dialect_outputs, DIALECTS), strict=True):
-            out.glsl[dialect] = texts
+        for dialect, result in zip(dialects, pool.map(dialect_outputs, dialects), strict=True):
+            if isinstance(result, LanternError):
+                # An optional dialect that cannot express this pass must not sink the effect.
+                first = result.diagnostics[0]
+                out.skipped[dialect] = first.message
+                effect.warn(
+                    first.coord,
+                    f"{DIALECTS[dialect][0]} skipped for technique {t.name} pass {p.name}: "
+                    f"{first.message}",
+                    "FX5004",
+                )
+            else:
+                out.glsl[dialect] = result
     return out
+
+
+# GLSL ES 100 (WebGL 1 class) lacks constructs SM2 HLSL has (non-square matrices,
+# several render targets, integer %): a pass it cannot express skips it with a
+# warning and a manifest entry (``skipped_dialects``) instead of failing the effect.
+OPTIONAL_DIALECTS = ("100es",)
 
 
 def _stage_coord(p: PassModel, stage: str) -> Coord:
@@ -242,6 +284,7 @@ def dialect_fixups(dialect: str, stage: str, text: str) -> str:
     """The edits of SPIRV-Cross's output described in the module comment."""
     if dialect == "100es":
         text = es100_array_constants(text)
+        text = es100_square_products(text)
         if stage == "frag" and re.search(r"\bgl_FragDepth\b", text):
             text = re.sub(r"\bgl_FragDepth\b", "gl_FragDepthEXT", text)
             text = _add_extension(text, "GL_EXT_frag_depth", "require")
@@ -303,6 +346,77 @@ def es100_array_constants(text: str) -> str:
         return text
     lines[at:at] = inits
     return "\n".join(lines)
+
+
+_NON_SQUARE = re.compile(r"\bmat([234])x([234])\(")
+
+
+def _balanced(text: str, start: int) -> int:
+    """The index just past the bracket group opening at ``text[start]``."""
+    depth = 0
+    for i in range(start, len(text)):
+        if text[i] in "([":
+            depth += 1
+        elif text[i] in ")]":
+            depth -= 1
+            if depth == 0:
+                return i + 1
+    return -1
+
+
+def _operand(text: str, start: int) -> int:
+    """The end of the primary expression (``name.xyz``, ``f(..)``, ``(..)``, ``a[i]``)
+    that starts at ``text[start]``; -1 if there is none."""
+    i = start
+    if i < len(text) and text[i] == "(":
+        i = _balanced(text, i)
+    else:
+        m = re.match(r"[A-Za-z_]\w*", text[i:])
+        if not m:
+            return -1
+        i += m.end()
+        if i < len(text) and text[i] == "(":
+            i = _balanced(text, i)
+    while i > 0 and i < len(text):
+        if text[i] == "[":
+            i = _balanced(text, i)
+        elif text[i] == "." and re.match(r"\.[A-Za-z_]\w*", text[i:]):
+            i += re.match(r"\.[A-Za-z_]\w*", text[i:]).end()  # type: ignore[union-attr]
+        else:
+            break
+    return i
+
+
+def es100_square_products(text: str) -> str:
+    """``matCxR(c0, .., cC-1) * v`` -> ``(mat4(c0', .., 0) * vec4(v, 0..)).xyz..``:
+    the same product with the columns and v padded with zeros to four."""
+    out: list[str] = []
+    pos = 0
+    for m in _NON_SQUARE.finditer(text):
+        if m.start() < pos:
+            continue
+        cols, rows = int(m.group(1)), int(m.group(2))
+        close = _balanced(text, m.end() - 1)
+        if close < 0 or not text.startswith(" * ", close):
+            continue
+        args = _split_args(text[m.end() : close - 1])
+        end = _operand(text, close + 3)
+        if len(args) != cols or end < 0:
+            continue
+        zero = "vec4(0.0)"
+        padded = [a if rows == 4 else f"vec4({a}{', 0.0' * (4 - rows)})" for a in args]
+        padded += [zero] * (4 - cols)
+        vector = text[close + 3 : end]
+        if cols < 4:
+            vector = f"vec4({vector}{', 0.0' * (4 - cols)})"
+        product = f"(mat4({', '.join(padded)}) * {vector})"
+        if rows < 4:
+            product += "." + "xyzw"[:rows]
+        out.append(text[pos : m.start()])
+        out.append(product)
+        pos = end
+    out.append(text[pos:])
+    return "".join(out)
 
 
 def _revalidate(

@@ -13,7 +13,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from toolchain.diagnostics import Coord, Diagnostic, LanternError
-from toolchain.frontend import ast
+from toolchain.frontend import ast, builtins
 from toolchain.frontend.parser import SAMPLER_TYPES, TEXTURE_TYPES, const_value, parse, stage_of
 from toolchain.frontend.preprocessor import Preprocessed, Preprocessor
 
@@ -74,6 +74,7 @@ class Uniform:
     annotations: dict[str, object]
     default: object  # folded initialiser, or None
     decl: ast.Variable
+    builtin: str | None = None  # "sprite": added for the built-in sprite vertex shader
 
 
 @dataclass
@@ -93,6 +94,7 @@ class Stage:
     entry: ast.Function
     args: list[ast.Expr]
     coord: Coord  # the compile expression
+    builtin: str | None = None  # "sprite": lantern's own stage (frontend.builtins)
 
 
 @dataclass
@@ -102,6 +104,7 @@ class PassModel:
     stages: dict[str, Stage]
     render_states: list[tuple[str, str]]
     annotations: dict[str, object]
+    samplers: list[str] = field(default_factory=list)  # the ones its stages' code reaches
 
 
 @dataclass
@@ -124,14 +127,27 @@ class Effect:
     structs: dict[str, ast.Struct] = field(default_factory=dict)
     functions: dict[str, ast.Function] = field(default_factory=dict)
     techniques: list[TechniqueModel] = field(default_factory=list)
+    # Warnings from every step that works on this effect (reading, translating,
+    # compiling); they never stop a build and are recorded in the manifest.
+    warnings: list[Diagnostic] = field(default_factory=list)
+
+    def warn(self, coord: Coord, message: str, code: str) -> None:
+        self.warnings.append(Diagnostic(coord, message, code, "warning"))
 
 
-def load_effect(path: Path, root: Path, version: str) -> Effect:
-    pp = Preprocessor(root, version).run(path)
+def load_effect(
+    path: Path, root: Path, version: str, defines: dict[str, str] | None = None
+) -> Effect:
+    pp = Preprocessor(root, version, defines).run(path)
     display = pp.files[0].display
     tree = parse(pp.tokens, display)
     effect = Effect(path.stem, path.resolve(), display, pp, tree)
-    _Builder(effect).build()
+    for f in pp.files:
+        effect.warnings.extend(f.warnings)
+    try:
+        _Builder(effect).build()
+    except LanternError as exc:  # the warnings so far still reach the user
+        raise LanternError([*effect.warnings, *exc.diagnostics]) from None
     return effect
 
 
@@ -216,6 +232,9 @@ class _Builder:
         self.samplers(pending_samplers)
         for t_index, tech in enumerate(e.tree.techniques):
             self.technique(tech, t_index)
+        for t in e.techniques:
+            for pm in t.passes:
+                self.pass_samplers(t, pm)
         if not e.techniques and not self.errors:
             self.fail(
                 Coord(e.display, 1, 1), "nothing to compile: the effect has no technique", "FX3001"
@@ -253,6 +272,9 @@ class _Builder:
         )
 
     def samplers(self, decls: list[ast.Variable]) -> None:
+        """Registers: the explicit ones, then the lowest free one in declaration order.
+        Two samplers may share a register (effects do, one per technique); only two
+        that one pass uses are an error (``pass_samplers``)."""
         used: set[int] = set()
         explicit: dict[str, int] = {}
         for d in decls:
@@ -263,8 +285,6 @@ class _Builder:
                     )
                     continue
                 n = int(d.register[1:])
-                if n in used:
-                    self.fail(d.coord, f"register s{n} is used by two samplers", "FX3011")
                 used.add(n)
                 explicit[d.name] = n
         next_free = 0
@@ -416,10 +436,15 @@ class _Builder:
                     )
                     continue
                 self.stage(stage, s.value, stages, name, pname)
-            for need in ("vert", "frag"):
-                if need not in stages and not self.errors:
-                    what = "VertexShader" if need == "vert" else "PixelShader"
-                    self.fail(p.coord, f"pass {pname} of technique {name} sets no {what}", "FX3008")
+            if "frag" in stages and "vert" not in stages:
+                stages["vert"] = self.sprite_stage(stages["frag"], p.coord)
+            elif "frag" not in stages and not self.errors:
+                self.fail(
+                    p.coord,
+                    f"pass {pname} of technique {name} sets no PixelShader (D3D9's "
+                    "fixed-function pixel stage is not supported)",
+                    "FX3008",
+                )
             passes.append(
                 PassModel(pname, p.coord, stages, states, annotation_values(p.annotations))
             )
@@ -437,6 +462,72 @@ class _Builder:
         self.e.techniques.append(
             TechniqueModel(name, t.coord, passes, annotation_values(t.annotations))
         )
+
+    def pass_samplers(self, t: TechniqueModel, pm: PassModel) -> None:
+        names = set()
+        for st in pm.stages.values():
+            if st.builtin is None:
+                names |= self.names_reached(st.entry)
+        by_register: dict[int, Sampler] = {}
+        for s in self.e.samplers:
+            if s.name not in names:
+                continue
+            other = by_register.get(s.register)
+            if other is not None:
+                self.fail(
+                    s.coord,
+                    f"samplers {other.name} and {s.name} share register s{s.register}, and pass "
+                    f"{pm.name} of technique {t.name} uses both",
+                    "FX3011",
+                )
+                continue
+            by_register[s.register] = s
+            pm.samplers.append(s.name)
+
+    def names_reached(self, entry: ast.Function) -> set[str]:
+        """Every identifier in the functions the entry calls, directly or not (all
+        overloads of a called name: the call graph is read from tokens)."""
+        by_name: dict[str, list[ast.Function]] = {}
+        for d in self.e.tree.decls:
+            if isinstance(d, ast.Function) and d.has_body:
+                by_name.setdefault(d.name, []).append(d)
+        toks = self.e.pp.tokens
+        seen: set[str] = set()
+        todo = [entry.name]
+        names: set[str] = set()
+        while todo:
+            name = todo.pop()
+            if name in seen:
+                continue
+            seen.add(name)
+            for fn in by_name.get(name, []):
+                for tok in toks[fn.span[0] : fn.span[1]]:
+                    names.add(tok.text)
+                    if tok.text in by_name and tok.text not in seen:
+                        todo.append(tok.text)
+        return names
+
+    def sprite_stage(self, ps: Stage, coord: Coord) -> Stage:
+        """The built-in sprite vertex shader for a pass that sets only a PixelShader."""
+        own = next((u for u in self.e.uniforms if u.name == builtins.SPRITE_MATRIX), None)
+        if own is None:
+            decl = builtins.sprite_matrix()
+            self.e.uniforms.append(
+                Uniform(
+                    decl.coord, decl.name, decl.type.name, [], [], None, None, {}, None, decl,
+                    builtins.SPRITE,
+                )
+            )  # fmt: skip
+        elif own.type != "float4x4" or own.array:
+            self.fail(
+                own.coord,
+                f"{own.name} is the sprite vertex shader's float4x4 (PS-only passes use it); "
+                f"here it is {own.type}{''.join(f'[{n}]' for n in own.array)}",
+                "FX3024",
+            )
+        # SM3 pixel shaders pair only with SM3 vertex shaders in D3D9.
+        profile = "vs_3_0" if ps.profile == "ps_3_0" else "vs_2_0"
+        return Stage("vert", profile, builtins.sprite_function(), [], coord, builtins.SPRITE)
 
     def stage(
         self, stage: str, c: ast.Compile, stages: dict[str, Stage], tname: str, pname: str

@@ -1,17 +1,27 @@
 """Reading source files: the checks that run before any lexing.
 
-A source file must be UTF-8 text (a BOM is allowed), contain no NUL bytes and
-be at most ``MAX_BYTES`` long; each failure is one diagnostic at the first
-offending position, so binary garbage never reaches the lexer.
+A source file must contain no NUL bytes and be at most ``MAX_BYTES`` long;
+each failure is one diagnostic at the first offending position, so binary
+garbage never reaches the lexer.
+
+The encoding rule: UTF-8 first (a BOM is allowed).  fxc itself reads effects
+in the ANSI code page, and real effects written on Windows carry
+Windows-1252 bytes in their comments (a ``\x93quoted\x94`` word, a ``\xa9``), so a
+file that is not valid UTF-8 is decoded as Windows-1252 with a warning
+(FX1006) at the first byte that is not UTF-8, never an error.  The five
+bytes Windows-1252 leaves undefined (0x81, 0x8D, 0x8F, 0x90, 0x9D) decode to
+the C1 control of the same value, as Windows' own conversion does, so every
+byte sequence decodes.
 """
 
 from __future__ import annotations
 
+import codecs
 import os
 from dataclasses import dataclass
 from pathlib import Path
 
-from toolchain.diagnostics import Coord, LanternError
+from toolchain.diagnostics import Coord, Diagnostic, LanternError
 
 MAX_BYTES = 8 * 1024 * 1024  # no real effect comes close; bounds the work on hostile input
 
@@ -22,6 +32,7 @@ class SourceFile:
     name: str  # relative to the source root, '/'-separated: used in #line markers
     display: str  # how diagnostics name it (relative to the working directory)
     text: str
+    warnings: tuple[Diagnostic, ...] = ()
 
 
 def display_path(path: Path) -> str:
@@ -58,14 +69,29 @@ def read_source(path: Path, name: str) -> SourceFile:
     if data.startswith(b"\xef\xbb\xbf"):
         data = data[3:]
     try:
-        text = data.decode("utf-8")
+        return SourceFile(path, name, display, data.decode("utf-8"))
     except UnicodeDecodeError as exc:
-        raise LanternError.at(
+        warning = Diagnostic(
             _coord_of(data, exc.start, display),
-            f"invalid UTF-8 (byte 0x{data[exc.start]:02x}); effects must be UTF-8 text",
-            "FX1004",
-        ) from None
-    return SourceFile(path, name, display, text)
+            f"not UTF-8 (byte 0x{data[exc.start]:02x}): read as Windows-1252, as fxc reads "
+            "the ANSI code page; save the file as UTF-8 to silence this",
+            "FX1006",
+            "warning",
+        )
+    return SourceFile(path, name, display, decode_windows_1252(data), (warning,))
+
+
+def decode_windows_1252(data: bytes) -> str:
+    """Windows-1252 with its five undefined bytes kept as the C1 controls they number."""
+    return data.decode("cp1252", errors="windows_1252_c1")
+
+
+def _c1(exc: UnicodeError) -> tuple[str, int]:
+    assert isinstance(exc, UnicodeDecodeError)
+    return "".join(chr(b) for b in exc.object[exc.start : exc.end]), exc.end
+
+
+codecs.register_error("windows_1252_c1", _c1)
 
 
 def _coord_of(data: bytes, offset: int, display: str) -> Coord:

@@ -15,7 +15,17 @@ D3D9 vertex declaration maps one to one)::
 
 Varyings (vertex outputs = pixel inputs)::
 
-    TEXCOORD0..9 0..9   COLOR0..1 10..11   FOG0 12
+    TEXCOORD0..9 0..9   COLOR0..1 10..11   FOG0 12   NORMAL0 13   TANGENT0 14   BINORMAL0 15
+
+A semantic outside the tables still gets a location, never an error:
+vs_3_0 outputs are generic registers, so any semantic may carry a varying
+(``POSITION1``, ``NORMAL1``, ``TEXCOORD12``), and vertex declarations use any
+usage index.  ``vertex_input_locations`` gives such an input the lowest
+location this shader's table inputs leave free; ``varying_locations`` gives
+extra varyings 16, 17, ... in sorted semantic order, so both stages of a pass,
+which see the same set, agree.  The manifest records every location.
+A matrix crossing a stage takes one semantic index per row (the wrapper
+splits it), so ``float4x4 World : TEXCOORD4`` is the inputs TEXCOORD4..7.
 
 The vertex position is ``POSITION[n]`` / ``SV_Position`` → the builtin
 position; pixel outputs ``COLOR[n]`` → ``SV_Target[n]`` (location n) and
@@ -44,10 +54,55 @@ VARYING_LOCATIONS: dict[str, int] = {
     "COLOR0": 10,
     "COLOR1": 11,
     "FOG0": 12,
+    "NORMAL0": 13,
+    "TANGENT0": 14,
+    "BINORMAL0": 15,
 }
+FIRST_EXTRA_VARYING = 16
+MAX_VERTEX_INPUTS = 16  # GL_MAX_VERTEX_ATTRIBS is at least 16; Vulkan's maxVertexInputAttributes too
+POSITION = "POSITION0"  # the vertex position; POSITION1.. are ordinary varyings (vs_3_0)
+POINT_SIZE = "PSIZE0"
+
+
+def vertex_input_locations(semantics: list[str]) -> dict[str, int]:
+    """The attribute location of each vertex input of one shader (see the module comment)."""
+    taken = {VERTEX_INPUT_LOCATIONS[s] for s in semantics if s in VERTEX_INPUT_LOCATIONS}
+    free = iter(n for n in range(MAX_VERTEX_INPUTS) if n not in taken)
+    out: dict[str, int] = {}
+    for s in semantics:
+        if s in VERTEX_INPUT_LOCATIONS:
+            out[s] = VERTEX_INPUT_LOCATIONS[s]
+        else:
+            n = next(free, None)
+            if n is not None:
+                out[s] = n
+    return out
+
+
+def varying_locations(semantics: list[str]) -> dict[str, int]:
+    """The location of each varying of one pass (see the module comment)."""
+    out = {s: VARYING_LOCATIONS[s] for s in semantics if s in VARYING_LOCATIONS}
+    extras = sorted(set(semantics) - set(out))
+    out.update((s, FIRST_EXTRA_VARYING + i) for i, s in enumerate(extras))
+    return out
+
+
+def split_semantic(semantic: str) -> tuple[str, int]:
+    """``TEXCOORD3`` -> ("TEXCOORD", 3) for a canonical semantic."""
+    m = _SEMANTIC.match(semantic)
+    return (m.group(1), int(m.group(2) or 0)) if m else (semantic, 0)
+
+
+def matrix_shape(type_name: str) -> tuple[int, int] | None:
+    """(rows, columns) of a numeric matrix type, None otherwise."""
+    m = _NUMERIC.match(type_name)
+    if not m or not m.group(3):
+        return None
+    return int(m.group(2)), int(m.group(3))
 _SEMANTIC = re.compile(r"^([A-Za-z_]+?)(\d*)$")
 _NUMERIC = re.compile(
-    r"^(bool|int|uint|dword|half|float|double|min16float|min10float)([1-4])?(?:x([1-4]))?$"
+    r"^(bool|int|uint|dword|half|float|double|min16float|min10float|min16int|min16uint)"
+    r"([1-4])?(?:x([1-4]))?$"
 )
 
 

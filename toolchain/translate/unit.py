@@ -35,7 +35,7 @@ from functools import cache
 import jinja2
 
 from toolchain.diagnostics import Diagnostic, LanternError
-from toolchain.frontend import ast
+from toolchain.frontend import ast, builtins
 from toolchain.frontend.effect import Effect, PassModel, TechniqueModel
 from toolchain.frontend.lexer import Token
 from toolchain.translate import wrapper as wrap
@@ -74,6 +74,8 @@ def translate_pass(
     reads = {slot.semantic for slot in ps_sig.inputs}
     vs_wrap = wrap.vertex_wrapper(vs_sig, vs_stage.profile, errors, reads)
     ps_wrap = wrap.pixel_wrapper(ps_sig, vs_sig, errors)
+    effect.warnings.extend(d for d in errors if d.severity == "warning")
+    errors = [d for d in errors if d.severity == "error"]
     if errors:
         raise LanternError(errors)
     code = emit_code(effect)
@@ -105,6 +107,8 @@ def translate_pass(
                     for s in effect.samplers
                 ],
                 code=code,
+                builtin_code=builtins.sprite_code() if st.builtin == builtins.SPRITE else "",
+                builtin_file=builtins.SPRITE_FILE,
                 params=wrapper.params,
                 body=wrapper.body,
             )

@@ -16,14 +16,20 @@ import re
 from dataclasses import dataclass, field
 
 from toolchain.diagnostics import Coord, Diagnostic
-from toolchain.frontend import ast
+from toolchain.frontend import ast, builtins
 from toolchain.frontend.effect import Effect, Stage, render_value
 from toolchain.translate.semantics import (
+    MAX_VERTEX_INPUTS,
+    POINT_SIZE,
+    POSITION,
     SWIZZLE,
-    VARYING_LOCATIONS,
-    VERTEX_INPUT_LOCATIONS,
+    base_type,
     canonical,
     components,
+    matrix_shape,
+    split_semantic,
+    varying_locations,
+    vertex_input_locations,
 )
 
 SM2_VERTEX_PROFILES = {"vs_1_1", "vs_2_0", "vs_2_a", "vs_2_x"}
@@ -49,6 +55,7 @@ class Signature:
     )  # (type, name) declared before the call
     call_args: list[str] = field(default_factory=list)
     returns: str | None = None  # type of the return value when it is captured
+    builtin: str | None = None  # the stage is lantern's own (frontend.builtins)
 
 
 @dataclass
@@ -68,7 +75,7 @@ class Wrapper:
 
 def signature(effect: Effect, stage: Stage, errors: list[Diagnostic]) -> Signature:
     fn = stage.entry
-    sig = Signature(fn)
+    sig = Signature(fn, builtin=stage.builtin)
     uniform_params = [p for p in fn.params if "uniform" in p.modifiers]
     args = list(stage.args)
     if len(args) > len(uniform_params):
@@ -97,30 +104,23 @@ def signature(effect: Effect, stage: Stage, errors: list[Diagnostic]) -> Signatu
                 )
                 sig.call_args.append("0")
             continue
-        direction = "out" if "out" in p.modifiers else "in"
-        if "inout" in p.modifiers:
-            errors.append(
-                Diagnostic(
-                    p.coord,
-                    f"inout parameter {p.name} of entry {fn.name} is not supported",
-                    "FX3021",
-                )
-            )  # noqa: E501
-            continue
         local = f"p_{p.name}"
         sig.locals.append((p.type.name + "".join(f"[{n}]" for n in p.array), local))
         sig.call_args.append(local)
-        target = sig.inputs if direction == "in" else sig.outputs
-        _collect(
-            effect,
-            p.type.name,
-            p.semantic,
-            local,
-            p.coord,
-            target,
-            errors,
-            f"parameter {p.name} of {fn.name}",
-        )
+        # An inout parameter (SpriteBatch's vertex shader is written so) is both.
+        targets = {"out": [sig.outputs], "inout": [sig.inputs, sig.outputs]}
+        mode = next((m for m in ("inout", "out") if m in p.modifiers), "in")
+        for target in targets.get(mode, [sig.inputs]):
+            _collect(
+                effect,
+                p.type.name,
+                p.semantic,
+                local,
+                p.coord,
+                target,
+                errors,
+                f"parameter {p.name} of {fn.name}",
+            )
     if fn.return_type.name != "void":
         sig.returns = fn.return_type.name
         _collect(
@@ -156,7 +156,7 @@ def _collect(
                         f"field {f.name} of {struct.name} (used by {what}) has no semantic",
                         "FX3020",
                     )
-                )  # noqa: E501
+                )
                 continue
             if f.type.name in effect.structs:
                 errors.append(
@@ -165,18 +165,29 @@ def _collect(
                         f"nested struct field {f.name} in an entry signature is not supported",
                         "FX3021",
                     )
-                )  # noqa: E501
+                )
                 continue
-            out.append(Slot(canonical(f.semantic), f.type.name, f"{path}.{f.name}", f.coord))
+            out.extend(_slots(canonical(f.semantic), f.type.name, f"{path}.{f.name}", f.coord))
         return
     if semantic is None:
         errors.append(Diagnostic(coord, f"{what} has no semantic", "FX3020"))
         return
-    out.append(Slot(canonical(semantic), type_name, path, coord))
+    out.extend(_slots(canonical(semantic), type_name, path, coord))
 
 
-def _is_position(semantic: str) -> bool:
-    return re.fullmatch(r"POSITION\d+", semantic) is not None
+def _slots(semantic: str, type_name: str, path: str, coord: Coord) -> list[Slot]:
+    """One slot per register: a matrix crossing a stage boundary takes one register
+    per row, with consecutive semantic indices (``float4x4 m : TEXCOORD1`` is
+    TEXCOORD1..4, row i in TEXCOORD(1+i)), as D3D9 lays it out."""
+    shape = matrix_shape(type_name)
+    if shape is None:
+        return [Slot(semantic, type_name, path, coord)]
+    rows, cols = shape
+    base, index = split_semantic(semantic)
+    return [
+        Slot(f"{base}{index + r}", f"{base_type(type_name)}{cols}", f"{path}[{r}]", coord)
+        for r in range(rows)
+    ]
 
 
 def _vector_check(slot: Slot, what: str, errors: list[Diagnostic]) -> int:
@@ -185,10 +196,11 @@ def _vector_check(slot: Slot, what: str, errors: list[Diagnostic]) -> int:
         errors.append(
             Diagnostic(
                 slot.coord,
-                f"{what} {slot.semantic} has type {slot.type}; only scalars and vectors cross stages",
+                f"{what} {slot.semantic} has type {slot.type}; only scalars, vectors and "
+                "matrices cross stages",
                 "FX3021",
             )
-        )  # noqa: E501
+        )
         return 4
     return n
 
@@ -202,17 +214,8 @@ def vertex_wrapper(
     params: list[WrapperParam] = []
     body: list[str] = [f"{t} {n};" for t, n in sig.locals]
     seen: set[str] = set()
+    inputs: list[Slot] = []
     for s in sig.inputs:
-        if s.semantic not in VERTEX_INPUT_LOCATIONS:
-            errors.append(
-                Diagnostic(
-                    s.coord,
-                    f"unsupported vertex input semantic {s.semantic} "
-                    f"(supported: {', '.join(VERTEX_INPUT_LOCATIONS)})",
-                    "FX3020",
-                )
-            )
-            continue
         if s.semantic in seen:
             errors.append(
                 Diagnostic(s.coord, f"vertex input semantic {s.semantic} is used twice", "FX3020")
@@ -220,15 +223,27 @@ def vertex_wrapper(
             continue
         seen.add(s.semantic)
         _vector_check(s, "vertex input", errors)
+        inputs.append(s)
+    locations = vertex_input_locations([s.semantic for s in inputs])
+    for s in inputs:
+        if s.semantic not in locations:
+            errors.append(
+                Diagnostic(
+                    s.coord,
+                    f"vertex input {s.semantic}: all {MAX_VERTEX_INPUTS} attribute locations "
+                    "are taken",
+                    "FX3020",
+                )
+            )
+            continue
         name = f"a_{s.semantic}"
-        params.append(
-            WrapperParam("in", s.type, name, s.semantic, VERTEX_INPUT_LOCATIONS[s.semantic])
-        )
+        params.append(WrapperParam("in", s.type, name, s.semantic, locations[s.semantic]))
         body.append(f"{s.path} = {name};")
     call = f"{sig.function.name}({', '.join(sig.call_args)});"
     body.append(f"{sig.returns} r = {call}" if sig.returns else call)
     has_position = False
     seen.clear()
+    varyings: list[Slot] = []
     for s in sig.outputs:
         if s.semantic in seen:
             errors.append(
@@ -238,31 +253,25 @@ def vertex_wrapper(
             )
             continue
         seen.add(s.semantic)
-        if _is_position(s.semantic):
-            if has_position:
-                errors.append(
-                    Diagnostic(s.coord, "the vertex shader writes two positions", "FX3020")
-                )
-                continue
+        if s.semantic == POSITION:
             has_position = True
             params.append(WrapperParam("out", "float4", "lantern_Position", "SV_Position", None))
             body.append(f"lantern_Position = {s.path};")
             continue
-        if s.semantic not in VARYING_LOCATIONS:
-            errors.append(
-                Diagnostic(
-                    s.coord,
-                    f"unsupported vertex output semantic {s.semantic} "
-                    f"(supported: POSITION, {', '.join(VARYING_LOCATIONS)})",
-                    "FX3020",
-                )
-            )
+        if s.semantic == POINT_SIZE:
+            # PSIZE is the point size (gl_PointSize, SPIR-V PointSize); it matters only
+            # when points are drawn, and Vulkan then reads it from this output.
+            params.append(WrapperParam("out", "float", "lantern_PointSize", "PSIZE", None))
+            body.append(f"lantern_PointSize = {s.path};")
             continue
         _vector_check(s, "vertex output", errors)
         if read is not None and s.semantic not in read:
             continue
+        varyings.append(s)
+    locations = varying_locations([s.semantic for s in varyings])
+    for s in varyings:
         name = f"v_{s.semantic}"
-        params.append(WrapperParam("out", s.type, name, s.semantic, VARYING_LOCATIONS[s.semantic]))
+        params.append(WrapperParam("out", s.type, name, s.semantic, locations[s.semantic]))
         # D3D9 clamps colour interpolators of SM1/SM2 vertex shaders to [0, 1].
         value = (
             f"saturate({s.path})"
@@ -277,30 +286,33 @@ def vertex_wrapper(
                 f"vertex shader {sig.function.name} writes no POSITION",
                 "FX3020",
             )
-        )  # noqa: E501
+        )
     return Wrapper(params, body)
 
 
 def pixel_wrapper(sig: Signature, vs: Signature, errors: list[Diagnostic]) -> Wrapper:
-    written = {s.semantic: s for s in vs.outputs if not _is_position(s.semantic)}
+    """The pixel stage's wrapper.  Diagnostics of severity warning in ``errors``
+    (a pixel input wider than the vertex output) do not stop the pass."""
+    written = {s.semantic: s for s in vs.outputs if s.semantic not in (POSITION, POINT_SIZE)}
     params: list[WrapperParam] = []
     body: list[str] = [f"{t} {n};" for t, n in sig.locals]
-    seen: set[str] = set()
+    reads: list[tuple[Slot, Slot]] = []
     for s in sig.inputs:
-        if _is_position(s.semantic):
+        if s.semantic == POSITION:
             body.append(f"{s.path} = ({s.type})0;  // not a varying in SM2/SM3")
             continue
-        if s.semantic not in VARYING_LOCATIONS:
+        src = written.get(s.semantic)
+        if src is None and vs.builtin == builtins.SPRITE:
             errors.append(
                 Diagnostic(
                     s.coord,
-                    f"unsupported pixel input semantic {s.semantic} "
-                    f"(supported: {', '.join(VARYING_LOCATIONS)})",
-                    "FX3020",
+                    f"pixel shader {sig.function.name} reads {s.semantic}, but its pass sets no "
+                    "VertexShader and the built-in sprite vertex shader writes only "
+                    f"{' and '.join(builtins.SPRITE_OUTPUTS)} (give the pass a VertexShader)",
+                    "FX3023",
                 )
             )
             continue
-        src = written.get(s.semantic)
         if src is None:
             have = ", ".join(sorted(written)) or "nothing"
             errors.append(
@@ -312,14 +324,16 @@ def pixel_wrapper(sig: Signature, vs: Signature, errors: list[Diagnostic]) -> Wr
                 )
             )
             continue
-        if s.semantic in seen:
-            body.append(f"{s.path} = {_narrow(f'v_{s.semantic}', src, s, errors, sig, vs)};")
-            continue
-        seen.add(s.semantic)
+        reads.append((s, src))
+    locations = varying_locations(sorted({s.semantic for s, _ in reads}))
+    declared: set[str] = set()
+    for s, src in reads:
         name = f"v_{s.semantic}"
-        # Declared with the vertex side's type, so GL's by-name linking sees one type.
-        params.append(WrapperParam("in", src.type, name, s.semantic, VARYING_LOCATIONS[s.semantic]))
-        body.append(f"{s.path} = {_narrow(name, src, s, errors, sig, vs)};")
+        if s.semantic not in declared:
+            declared.add(s.semantic)
+            # Declared with the vertex side's type, so GL's by-name linking sees one type.
+            params.append(WrapperParam("in", src.type, name, s.semantic, locations[s.semantic]))
+        body.append(f"{s.path} = {_convert(name, src, s, errors, sig, vs)};")
     call = f"{sig.function.name}({', '.join(sig.call_args)});"
     body.append(f"{sig.returns} r = {call}" if sig.returns else call)
     for s in sig.outputs:
@@ -335,13 +349,7 @@ def pixel_wrapper(sig: Signature, vs: Signature, errors: list[Diagnostic]) -> Wr
                 continue
             name = f"o_{s.semantic}"
             params.append(WrapperParam("out", "float4", name, f"SV_Target{index}", index))
-            n = components(s.type) or 4
-            value = (
-                s.path if n == 4 else f"float4({s.path}{', 0' * (3 - n)}, 1)" if n < 4 else s.path
-            )
-            if n == 1:
-                value = f"float4({s.path}, 0, 0, 1)"
-            body.append(f"{name} = {value};")
+            body.append(f"{name} = {_widen(s.path, components(s.type) or 4, 4)};")
         elif s.semantic == "DEPTH0":
             params.append(WrapperParam("out", "float", "o_DEPTH0", "SV_Depth", None))
             body.append(f"o_DEPTH0 = {s.path};")
@@ -352,17 +360,29 @@ def pixel_wrapper(sig: Signature, vs: Signature, errors: list[Diagnostic]) -> Wr
                     f"unsupported pixel output semantic {s.semantic} (COLORn or DEPTH)",
                     "FX3020",
                 )
-            )  # noqa: E501
+            )
     if not any(p.name.startswith("o_COLOR") for p in params):
         errors.append(
             Diagnostic(
                 sig.function.coord, f"pixel shader {sig.function.name} writes no COLOR", "FX3020"
             )
-        )  # noqa: E501
+        )
     return Wrapper(params, body)
 
 
-def _narrow(
+def _widen(value: str, have: int, want: int) -> str:
+    """``value`` (``have`` components) as ``want`` components: the missing ones 0,
+    a missing w 1 -- the (0, 0, 0, 1) default D3D9, GL and Vulkan all use for the
+    components of an input register or attribute nobody wrote."""
+    if have >= want:
+        return value
+    fill = ["0"] * (want - have)
+    if want == 4:
+        fill[-1] = "1"
+    return f"float{want}({value}, {', '.join(fill)})"
+
+
+def _convert(
     name: str, src: Slot, dst: Slot, errors: list[Diagnostic], ps: Signature, vs: Signature
 ) -> str:
     have = components(src.type) or 4
@@ -371,10 +391,12 @@ def _narrow(
         errors.append(
             Diagnostic(
                 dst.coord,
-                f"pixel shader {ps.function.name} reads {dst.semantic} as {dst.type}, but vertex shader "
-                f"{vs.function.name} writes only {src.type}",
+                f"pixel shader {ps.function.name} reads {dst.semantic} as {dst.type}, but vertex "
+                f"shader {vs.function.name} writes only {src.type}: the missing components "
+                "read as 0 (w as 1), as in D3D9",
                 "FX3022",
+                "warning",
             )
         )
-        return name
+        return _widen(name, have, want)
     return name if want == have else f"{name}.{SWIZZLE[want]}"

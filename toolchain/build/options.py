@@ -1,0 +1,55 @@
+"""What a project chooses about its build: the targets and the predefined macros.
+
+``[tool.lantern] targets`` lists the outputs a project wants, from
+``TARGETS``: ``"spirv"`` (the ``.spv`` files) and the GLSL dialect ids of
+``compile.dialects``.  The default is all of them.  A target not chosen is
+never built or checked.  SPIR-V is always made, because every dialect is
+written from it; ``"spirv"`` only decides whether the ``.spv`` files are kept.
+
+``defines`` (``[tool.lantern] defines = { NAME = "VALUE" }`` and
+``--define NAME[=VALUE]``) are macros set before the effect's first line,
+as fxc's ``/D`` sets them.  A ``--define`` overrides the project's value.
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass
+
+from toolchain.compile.dialects import DIALECTS
+
+SPIRV = "spirv"
+TARGETS: tuple[str, ...] = (SPIRV, *DIALECTS)
+
+
+@dataclass(frozen=True)
+class BuildOptions:
+    targets: tuple[str, ...] = TARGETS
+    defines: tuple[tuple[str, str], ...] = ()
+
+    @property
+    def dialects(self) -> tuple[str, ...]:
+        """The GLSL dialects to write, in the canonical order."""
+        return tuple(d for d in DIALECTS if d in self.targets)
+
+    @property
+    def keeps_spirv(self) -> bool:
+        return SPIRV in self.targets
+
+    def key(self) -> str:
+        """What goes into each effect's input hash: other options, other outputs."""
+        return json.dumps([sorted(self.targets), sorted(self.defines)])
+
+    def with_defines(self, extra: dict[str, str]) -> BuildOptions:
+        merged = dict(self.defines)
+        merged.update(extra)
+        return BuildOptions(self.targets, tuple(sorted(merged.items())))
+
+
+def parse_define(text: str) -> tuple[str, str]:
+    """``NAME`` -> (NAME, "1"), ``NAME=VALUE`` -> (NAME, VALUE); ValueError if NAME is bad."""
+    name, eq, value = text.partition("=")
+    name = name.strip()
+    if not name.isidentifier():
+        raise ValueError(f"bad macro name {name!r} in {text!r} (expected NAME or NAME=VALUE)")
+    return name, value if eq else "1"
