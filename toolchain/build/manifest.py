@@ -24,6 +24,7 @@ Schema (version 1)::
               "varyings": [{"semantic", "location", "name", "type"}],
               "outputs": [{"semantic", "location", "name"}],
               "skipped_dialects": {dialect: why},    # only when a pass skips one
+              "variant": {"of": pass, "select": {param: value}},   # shader-array variants
               "stages": {"vert"|"frag": {"builtin"?, "profile", "entry", "compile_args",
                           "files": {"hlsl"|"spv"|dialect: {"path", "sha256"}}}}}]}]
         }
@@ -121,7 +122,7 @@ def effect_entry(
     uniforms = []
     block_size = 0
     for u in effect.uniforms:
-        member = offsets.get(block_member(u.name, u.type, u.array))
+        member = offsets.get(block_member(u.name, u.type, u.array, u.indexed))
         row_major = "row_major" in u.modifiers
         size = _uniform_size(u.type, u.array, row_major)
         offset = member.offset if member else None
@@ -210,6 +211,7 @@ def effect_entry(
                     ],
                     "stages": stages,
                     **({"skipped_dialects": out.skipped} if out.skipped else {}),
+                    **({"variant": p.variant} if p.variant else {}),
                 }
             )
         techniques.append({"name": t.name, "annotations": t.annotations, "passes": tpasses})

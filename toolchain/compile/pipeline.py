@@ -20,6 +20,9 @@ re-validated by glslang like everything else:
   (``es100_square_products``).  What is left (a non-square value the text
   edit cannot reach) makes ES 100 fail for that pass, and the pass then skips
   that optional dialect with a warning (see ``compile_pass``).
+* GLSL 120 and ES 100 have no ``determinant`` (GLSL 1.50 added it): calls
+  go to ``lantern_determinant`` overloads for mat2, mat3 and mat4, written
+  out by cofactor expansion.
 * GLSL ES 100 has no ``gl_FragDepth``: a pixel shader writing ``DEPTH`` uses
   ``gl_FragDepthEXT`` of ``GL_EXT_frag_depth``, as SPIRV-Cross does not.
 * A GLSL 120 vertex shader calling ``texture2DLod`` (``tex2Dlod``) gets
@@ -288,9 +291,42 @@ def dialect_fixups(dialect: str, stage: str, text: str) -> str:
         if stage == "frag" and re.search(r"\bgl_FragDepth\b", text):
             text = re.sub(r"\bgl_FragDepth\b", "gl_FragDepthEXT", text)
             text = _add_extension(text, "GL_EXT_frag_depth", "require")
+    if dialect in ("120", "100es") and re.search(r"\bdeterminant\(", text):
+        text = _legacy_determinant(text)
     if dialect == "120" and stage == "vert" and re.search(r"\btexture\w*Lod\(", text):
         text = _add_extension(text, "GL_ARB_shader_texture_lod", "enable")
     return text
+
+
+_DETERMINANTS = """\
+float lantern_determinant(mat2 m) { return m[0][0] * m[1][1] - m[1][0] * m[0][1]; }
+float lantern_determinant(mat3 m)
+{
+    return dot(m[0], cross(m[1], m[2]));
+}
+float lantern_determinant(mat4 m)
+{
+    float b00 = m[0][0] * m[1][1] - m[0][1] * m[1][0];
+    float b01 = m[0][0] * m[1][2] - m[0][2] * m[1][0];
+    float b02 = m[0][0] * m[1][3] - m[0][3] * m[1][0];
+    float b03 = m[0][1] * m[1][2] - m[0][2] * m[1][1];
+    float b04 = m[0][1] * m[1][3] - m[0][3] * m[1][1];
+    float b05 = m[0][2] * m[1][3] - m[0][3] * m[1][2];
+    float b06 = m[2][0] * m[3][1] - m[2][1] * m[3][0];
+    float b07 = m[2][0] * m[3][2] - m[2][2] * m[3][0];
+    float b08 = m[2][0] * m[3][3] - m[2][3] * m[3][0];
+    float b09 = m[2][1] * m[3][2] - m[2][2] * m[3][1];
+    float b10 = m[2][1] * m[3][3] - m[2][3] * m[3][1];
+    float b11 = m[2][2] * m[3][3] - m[2][3] * m[3][2];
+    return b00 * b11 - b01 * b10 + b02 * b09 + b03 * b08 - b04 * b07 + b05 * b06;
+}
+"""
+
+
+def _legacy_determinant(text: str) -> str:
+    text = re.sub(r"\bdeterminant\(", "lantern_determinant(", text)
+    at = text.find("\nvoid main()")
+    return text if at < 0 else text[: at + 1] + _DETERMINANTS + "\n" + text[at + 1 :]
 
 
 def _add_extension(text: str, name: str, behaviour: str) -> str:

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from toolchain.diagnostics import Coord
+from toolchain.diagnostics import Coord, Diagnostic
 
 
 # -- expressions (initialisers, annotation values, states, compile arguments)
@@ -39,6 +39,12 @@ class Call(Expr):  # float4(1, 2, 3, 4), or any function-style call
 @dataclass
 class InitList(Expr):  # { 1, 2, 3 }
     items: list[Expr]
+
+
+@dataclass
+class Index(Expr):  # VSArray[VSIndices[ShaderIndex]]
+    base: Expr
+    index: Expr
 
 
 @dataclass
@@ -180,3 +186,4 @@ class EffectAST:
     file: str
     decls: list[Decl] = field(default_factory=list)
     techniques: list[Technique] = field(default_factory=list)
+    warnings: list[Diagnostic] = field(default_factory=list)

@@ -14,8 +14,16 @@ from pathlib import Path
 
 from toolchain.diagnostics import Coord, Diagnostic, LanternError
 from toolchain.frontend import ast, builtins
-from toolchain.frontend.parser import SAMPLER_TYPES, TEXTURE_TYPES, const_value, parse, stage_of
+from toolchain.frontend.parser import (
+    SAMPLER_TYPES,
+    SHADER_TYPES,
+    TEXTURE_TYPES,
+    const_value,
+    parse,
+    stage_of,
+)
 from toolchain.frontend.preprocessor import Preprocessed, Preprocessor
+from toolchain.translate.semantics import components, matrix_shape
 
 SUPPORTED_PROFILES = {
     "vert": ["vs_1_1", "vs_2_0", "vs_2_a", "vs_2_x", "vs_3_0"],
@@ -75,6 +83,7 @@ class Uniform:
     default: object  # folded initialiser, or None
     decl: ast.Variable
     builtin: str | None = None  # "sprite": added for the built-in sprite vertex shader
+    indexed: bool = False  # the code subscripts a vector or matrix inside it (v[i], m[r])
 
 
 @dataclass
@@ -105,6 +114,10 @@ class PassModel:
     render_states: list[tuple[str, str]]
     annotations: dict[str, object]
     samplers: list[str] = field(default_factory=list)  # the ones its stages' code reaches
+    # A pass that picks its shaders from shader arrays by parameters
+    # (``VertexShader = (VSArray[VSIndices[ShaderIndex]])``) is one variant per
+    # value of those parameters: {"of": the pass's own name, "select": {param: value}}.
+    variant: dict[str, object] | None = None
 
 
 @dataclass
@@ -144,11 +157,24 @@ def load_effect(
     effect = Effect(path.stem, path.resolve(), display, pp, tree)
     for f in pp.files:
         effect.warnings.extend(f.warnings)
+    effect.warnings.extend(pp.warnings)
+    effect.warnings.extend(tree.warnings)
     try:
         _Builder(effect).build()
     except LanternError as exc:  # the warnings so far still reach the user
         raise LanternError([*effect.warnings, *exc.diagnostics]) from None
     return effect
+
+
+MAX_VARIANTS = 256
+
+
+def _combinations(selectors: dict[str, int]) -> list[dict[str, int]]:
+    """Every assignment of the selectors, the last one varying fastest."""
+    out: list[dict[str, int]] = [{}]
+    for name, n in selectors.items():
+        out = [{**o, name: v} for o in out for v in range(n)]
+    return out
 
 
 def annotation_values(items: list[ast.Annotation]) -> dict[str, object]:
@@ -185,6 +211,9 @@ def _combined_filter(text: str) -> dict[str, str] | None:
         words = words[1:]
     if words == ["ANISOTROPIC"]:
         return {"min_filter": "linear", "mag_filter": "linear", "mip_filter": "linear"}
+    if words in (["POINT"], ["LINEAR"]):  # MonoGame's shorthand: the one filter for all three
+        word = words[0].lower()
+        return {"min_filter": word, "mag_filter": word, "mip_filter": word}
     out: dict[str, str] = {}
     pending: list[str] = []
     for w in words:
@@ -207,6 +236,7 @@ class _Builder:
     def __init__(self, effect: Effect) -> None:
         self.e = effect
         self.errors: list[Diagnostic] = []
+        self.shaders: dict[str, ast.Variable] = {}  # VertexShader / PixelShader variables
 
     def fail(self, coord: Coord, message: str, code: str) -> None:
         self.errors.append(Diagnostic(coord, message, code))
@@ -223,6 +253,8 @@ class _Builder:
             elif isinstance(d, ast.Variable):
                 if d.type.name in SAMPLER_TYPES:
                     pending_samplers.append(d)
+                elif d.type.name in SHADER_TYPES:
+                    self.shaders[d.name] = d
                 elif d.type.name in TEXTURE_TYPES or "static" in d.modifiers:
                     continue
                 elif "const" in d.modifiers and d.init is not None:
@@ -230,6 +262,7 @@ class _Builder:
                 else:
                     self.uniform(d)
         self.samplers(pending_samplers)
+        self.mark_indexed()
         for t_index, tech in enumerate(e.tree.techniques):
             self.technique(tech, t_index)
         for t in e.techniques:
@@ -422,32 +455,36 @@ class _Builder:
         passes: list[PassModel] = []
         for p_index, p in enumerate(t.passes):
             pname = p.name or f"pass{p_index}"
-            stages: dict[str, Stage] = {}
+            shader_states: dict[str, ast.State] = {}
             states: list[tuple[str, str]] = []
             for s in p.states:
                 stage = stage_of(s)
                 if stage is None:
                     idx = f"[{s.index}]" if s.index is not None else ""
                     states.append((s.name + idx, render_value(s.value)))
-                    continue
-                if not isinstance(s.value, ast.Compile):
+                else:
+                    shader_states[stage] = s
+            selectors = self.selectors(shader_states)
+            for select in _combinations(selectors):
+                vname = pname + "".join(f"_{k}{v}" for k, v in select.items())
+                stages: dict[str, Stage] = {}
+                for stage, s in shader_states.items():
+                    c = self.shader_of(s, s.value, select)
+                    if c is not None:
+                        self.stage(stage, c, stages, name, vname)
+                if "frag" in stages and "vert" not in stages:
+                    stages["vert"] = self.sprite_stage(stages["frag"], p.coord)
+                elif "frag" not in stages and not self.errors:
                     self.fail(
-                        s.coord, f"{s.name} must be 'compile <profile> <function>(...)'", "FX3002"
+                        p.coord,
+                        f"pass {pname} of technique {name} sets no PixelShader (D3D9's "
+                        "fixed-function pixel stage is not supported)",
+                        "FX3008",
                     )
-                    continue
-                self.stage(stage, s.value, stages, name, pname)
-            if "frag" in stages and "vert" not in stages:
-                stages["vert"] = self.sprite_stage(stages["frag"], p.coord)
-            elif "frag" not in stages and not self.errors:
-                self.fail(
-                    p.coord,
-                    f"pass {pname} of technique {name} sets no PixelShader (D3D9's "
-                    "fixed-function pixel stage is not supported)",
-                    "FX3008",
-                )
-            passes.append(
-                PassModel(pname, p.coord, stages, states, annotation_values(p.annotations))
-            )
+                pm = PassModel(vname, p.coord, stages, states, annotation_values(p.annotations))
+                if select:
+                    pm.variant = {"of": pname, "select": dict(select)}
+                passes.append(pm)
         if not passes:
             self.fail(t.coord, f"technique {name} has no pass", "FX3008")
         seen: set[str] = set()
@@ -462,6 +499,136 @@ class _Builder:
         self.e.techniques.append(
             TechniqueModel(name, t.coord, passes, annotation_values(t.annotations))
         )
+
+    def mark_indexed(self) -> None:
+        """Which vector and matrix parameters the code subscripts past their array
+        dimensions (``semantics.block_member`` says why that matters)."""
+        by_name = {
+            u.name: u
+            for u in self.e.uniforms
+            if components(u.type) not in (None, 1) or matrix_shape(u.type) is not None
+        }
+        if not by_name:
+            return
+        toks = self.e.pp.tokens
+        for d in self.e.tree.decls:
+            if not isinstance(d, ast.Function) or not d.has_body:
+                continue
+            k, end = d.span
+            while k < end:
+                u = by_name.get(toks[k].text)
+                k += 1
+                if u is None or toks[k - 2].text == ".":
+                    continue
+                subscripts = 0
+                while k < end and toks[k].text == "[":
+                    depth = 0
+                    while k < end:
+                        depth += {"[": 1, "]": -1}.get(toks[k].text, 0)
+                        k += 1
+                        if depth == 0:
+                            break
+                    subscripts += 1
+                if subscripts > len(u.array):
+                    u.indexed = True
+
+    # -- shader variables and arrays --------------------------------------------
+    def shader_of(
+        self, state: ast.State, e: ast.Expr, select: dict[str, int]
+    ) -> ast.Compile | None:
+        """The compile expression a shader state names, for one choice of selectors."""
+        if isinstance(e, ast.Compile):
+            return e
+        if isinstance(e, ast.Name) and e.name in self.shaders:
+            init = self.shaders[e.name].init
+            if isinstance(init, ast.Compile):
+                return init
+            self.fail(e.coord, f"{e.name} is a shader array: index it", "FX3002")
+            return None
+        if isinstance(e, ast.Index) and isinstance(e.base, ast.Name):
+            items = self.shader_items(e.base)
+            i = self.index_value(e.index, select)
+            if items is not None and i is not None:
+                if 0 <= i < len(items):
+                    return items[i]
+                self.fail(
+                    e.coord, f"{e.base.name}[{i}] is outside its {len(items)} shaders", "FX3002"
+                )
+                return None
+        if not self.errors:
+            self.fail(
+                state.coord,
+                f"{state.name} must be 'compile <profile> <function>(...)', a shader variable "
+                "or a shader array indexed by a parameter",
+                "FX3002",
+            )
+        return None
+
+    def shader_items(self, name: ast.Name) -> list[ast.Compile] | None:
+        var = self.shaders.get(name.name)
+        init = var.init if var is not None else None
+        if not isinstance(init, ast.InitList) or not all(
+            isinstance(i, ast.Compile) for i in init.items
+        ):
+            self.fail(name.coord, f"{name.name} is not an array of compiled shaders", "FX3002")
+            return None
+        return [i for i in init.items if isinstance(i, ast.Compile)]
+
+    def int_table(self, name: str) -> list[int] | None:
+        """The values of an initialised int array (a parameter or a static const)."""
+        for d in self.e.tree.decls:
+            if isinstance(d, ast.Variable) and d.name == name and d.array and d.init is not None:
+                value = const_value(d.init)
+                if isinstance(value, list) and all(float(v).is_integer() for v in value):
+                    return [int(v) for v in value]
+        return None
+
+    def index_value(self, e: ast.Expr, select: dict[str, int]) -> int | None:
+        if isinstance(e, ast.Literal) and isinstance(e.value, int):
+            return e.value
+        if isinstance(e, ast.Name) and e.name in select:
+            return select[e.name]
+        if isinstance(e, ast.Index) and isinstance(e.base, ast.Name):
+            table = self.int_table(e.base.name)
+            i = self.index_value(e.index, select)
+            if table is not None and i is not None and 0 <= i < len(table):
+                return table[i]
+        self.fail(
+            e.coord,
+            f"cannot select a shader by {render_value(e)}: use a literal, an int parameter or "
+            "an initialised int array indexed by one",
+            "FX3002",
+        )
+        return None
+
+    def selectors(self, shader_states: dict[str, ast.State]) -> dict[str, int]:
+        """The parameters that pick shaders from arrays, each with its number of values."""
+        found: dict[str, int] = {}
+
+        def visit(index: ast.Expr, length: int) -> None:
+            if isinstance(index, ast.Name):
+                if not any(u.name == index.name for u in self.e.uniforms):
+                    return  # index_value reports it
+                found[index.name] = min(found.get(index.name, length), length)
+            elif isinstance(index, ast.Index) and isinstance(index.base, ast.Name):
+                table = self.int_table(index.base.name)
+                if table is not None:
+                    visit(index.index, len(table))
+
+        for s in shader_states.values():
+            e = s.value
+            if isinstance(e, ast.Index) and isinstance(e.base, ast.Name):
+                var = self.shaders.get(e.base.name)
+                if var is not None and isinstance(var.init, ast.InitList):
+                    visit(e.index, len(var.init.items))
+        count = 1
+        for n in found.values():
+            count *= n
+        if count > MAX_VARIANTS:
+            s = next(iter(shader_states.values()))
+            self.fail(s.coord, f"{count} shader variants (at most {MAX_VARIANTS})", "FX3002")
+            return {}
+        return dict(sorted(found.items()))
 
     def pass_samplers(self, t: TechniqueModel, pm: PassModel) -> None:
         names = set()

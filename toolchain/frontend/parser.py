@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import re
 
-from toolchain.diagnostics import LanternError
+from toolchain.diagnostics import Diagnostic, LanternError
 from toolchain.frontend import ast
 from toolchain.frontend.lexer import BINARY_PRECEDENCE, EOF, IDENT, NUMBER, STRING, Token
 
@@ -64,7 +64,10 @@ _OBJECT_TYPES = {
     "samplercube": "samplerCUBE",
     "sampler_state": "sampler",
     "samplerstate": "sampler",
+    "vertexshader": "VertexShader",
+    "pixelshader": "PixelShader",
 }
+SHADER_TYPES = {"VertexShader", "PixelShader"}  # shader variables and arrays of the effect
 SAMPLER_TYPES = {"sampler", "sampler1D", "sampler2D", "sampler3D", "samplerCUBE"}
 TEXTURE_TYPES = {"texture", "texture1D", "texture2D", "texture3D", "textureCUBE"}
 
@@ -78,6 +81,7 @@ class Parser:
         self.typedefs: set[str] = set()
         # Integer `const` globals seen so far: an array size may name them.
         self.constants: dict[str, int | float] = {}
+        self.warnings: list[Diagnostic] = []
 
     # -- helpers ----------------------------------------------------------
     @property
@@ -121,6 +125,7 @@ class Parser:
                 self.advance()
                 continue
             self.top_decl(effect)
+        effect.warnings = self.warnings
         return effect
 
     # top_decl : technique | struct_decl ';' | 'typedef' ... ';'
@@ -148,9 +153,8 @@ class Parser:
             effect.decls.append(ast.Code(coord, (start, self.k)))
             return
         if self.tok.text in ("cbuffer", "tbuffer"):
-            raise self.error(
-                f"{self.tok.text} is Shader Model 4; declare parameters as globals", code="FX3005"
-            )
+            effect.decls.extend(self.cbuffer())
+            return
         while self.at("["):  # [attributes] before a function
             self.skip_balanced("[", "]")
         mods = self.modifiers(_STORAGE)
@@ -160,6 +164,30 @@ class Parser:
             effect.decls.append(self.function(start, mods, type_, name))
             return
         effect.decls.extend(self.variables(start, mods, type_, name))
+
+    # cbuffer : ( 'cbuffer' | 'tbuffer' ) NAME [ ':' 'register' '(' REG ')' ]
+    #           '{' { modifiers type declarator_list } '}' [ ';' ]
+    def cbuffer(self) -> list[ast.Variable]:
+        """MonoGame accepts SM4 constant buffers in SM2/SM3 effects; in D3D9 their
+        members are ordinary parameters, so they join the effect's globals (in
+        the one uniform block every lantern stage has)."""
+        self.advance()
+        self.ident("the constant buffer's name")
+        self.post_decl()
+        self.expect("{", "'{' to open the constant buffer")
+        out: list[ast.Variable] = []
+        while not self.at("}"):
+            if self.tok.kind == EOF:
+                raise self.error("unterminated constant buffer (missing '}')")
+            start = self.k
+            mods = self.modifiers(_STORAGE)
+            type_ = self.type_spec()
+            name = self.ident("a name")
+            out.extend(self.variables(start, mods, type_, name, in_cbuffer=True))
+        self.advance()
+        if self.at(";"):
+            self.advance()
+        return out
 
     # modifiers : { storage_class }
     def modifiers(self, allowed: set[str]) -> list[str]:
@@ -207,11 +235,15 @@ class Parser:
             raise self.error(f"expected a number, found {_describe(self.tok)}")
         return self.advance()
 
-    # array_dims : { '[' constant ']' }
+    # array_dims : { '[' [ constant ] ']' }     (an empty size: from the initialiser)
     def array_dims(self) -> list[int]:
         dims: list[int] = []
         while self.at("["):
             self.advance()
+            if self.at("]") and not dims:
+                self.advance()
+                dims.append(0)  # sized by ``variables`` from the initialiser
+                continue
             expr = self.expr()
             value = const_value(expr, self.constants)
             if (
@@ -228,7 +260,7 @@ class Parser:
         return dims
 
     # post_decl : { ':' SEMANTIC | ':' 'register' '(' REG ')' | ':' 'packoffset' '(' ... ')' }
-    def post_decl(self) -> tuple[str | None, str | None]:
+    def post_decl(self, in_cbuffer: bool = False) -> tuple[str | None, str | None]:
         semantic = register = None
         while self.at(":"):
             self.advance()
@@ -244,6 +276,8 @@ class Parser:
                 register = "".join(parts).split(",")[-1].strip().lower()
                 if not re.fullmatch(r"[cbsit]\d+", register):
                     raise LanternError.at(t.coord, f"bad register {''.join(parts)!r}", "FX2004")
+            elif t.text == "packoffset" and in_cbuffer:
+                self.skip_balanced("(", ")")  # D3D9 has no buffers: members go in order
             elif t.text == "packoffset":
                 raise LanternError.at(t.coord, "packoffset is Shader Model 4", "FX3005")
             else:
@@ -276,12 +310,17 @@ class Parser:
     # declarator : NAME array_dims post_decl annotations
     #              [ '=' ( 'sampler_state' '{' states '}' | expr ) | '{' states '}' ]
     def variables(
-        self, start: int, mods: list[str], type_: ast.TypeSpec, name: Token
+        self,
+        start: int,
+        mods: list[str],
+        type_: ast.TypeSpec,
+        name: Token,
+        in_cbuffer: bool = False,
     ) -> list[ast.Variable]:
         out: list[ast.Variable] = []
         while True:
             array = self.array_dims()
-            semantic, register = self.post_decl()
+            semantic, register = self.post_decl(in_cbuffer)
             annotations = self.annotations()
             init: ast.Expr | None = None
             states: list[ast.State] | None = None
@@ -294,6 +333,8 @@ class Parser:
                     init = self.expr()
             elif self.at("{") and type_.name in SAMPLER_TYPES:
                 states = self.state_block()
+            if array[:1] == [0]:
+                array[0] = self._initialiser_length(name, type_, init)
             out.append(
                 ast.Variable(
                     name.coord,
@@ -323,6 +364,22 @@ class Parser:
                     self.constants[v.name] = value
         return out
 
+    def _initialiser_length(self, name: Token, type_: ast.TypeSpec, init: ast.Expr | None) -> int:
+        """The size of ``T a[] = { ... }``: its items, or its scalars per element."""
+        if not isinstance(init, ast.InitList) or not init.items:
+            raise LanternError.at(
+                name.coord, f"array {name.text}[] needs an initialiser list to size it", "FX2003"
+            )
+        if all(isinstance(i, (ast.Call, ast.InitList)) for i in init.items):
+            return len(init.items)
+        m = _NUMERIC.match(type_.name)
+        width = 1
+        if m and m.group(2):
+            width = 1
+            for n in m.group(2).split("x"):
+                width *= int(n)
+        return max(1, len(init.items) // width)
+
     # state_block : '{' { NAME [ '[' N ']' ] '=' state_value ';' } '}'
     def state_block(self) -> list[ast.State]:
         self.expect("{")
@@ -343,6 +400,13 @@ class Parser:
             index = int(self.expect_number_token().text.rstrip("uUlL"))
             self.expect("]")
         self.expect("=", f"'=' after state {name.text}")
+        if self.at_kw("asm"):
+            raise self.error(
+                f"{name.text} = asm {{ ... }}: inline shader assembly is not supported; lantern "
+                "translates HLSL, so write this shader as an HLSL function and "
+                "'compile' it",
+                code="FX3030",
+            )
         if self.at_kw("compile"):
             value: ast.Expr = self.compile_expr()
         elif self.at("<"):
@@ -542,11 +606,17 @@ class Parser:
             return ast.Literal(t.coord, _number(t), t.text)
         if t.kind == STRING:
             self.advance()
-            return ast.Literal(t.coord, t.text[1:-1], t.text)
+            value = t.text[1:-1]
+            while self.tok.kind == STRING:  # "a" "b" is "ab", as in C
+                value += self.advance().text[1:-1]
+            return ast.Literal(t.coord, value, f'"{value}"')
+        if t.kind == IDENT and t.text.lower() == "compile":
+            return self.compile_expr()
         if t.kind == IDENT:
             self.advance()
             if t.text.lower() in ("true", "false"):
                 return ast.Literal(t.coord, t.text.lower() == "true", t.text)
+            base: ast.Expr = ast.Name(t.coord, t.text)
             if self.at("("):
                 self.advance()
                 args = []
@@ -555,8 +625,13 @@ class Parser:
                     if not self.at(")"):
                         self.expect(",", "',' or ')'")
                 self.advance()
-                return ast.Call(t.coord, t.text, args)
-            return ast.Name(t.coord, t.text)
+                base = ast.Call(t.coord, t.text, args)
+            while self.at("["):  # postfix: VSArray[VSIndices[ShaderIndex]]
+                bracket = self.advance()
+                index = self.expr(depth + 1)
+                self.expect("]")
+                base = ast.Index(bracket.coord, base, index)
+            return base
         if t.text == "(":
             self.advance()
             if (
@@ -568,6 +643,20 @@ class Parser:
                 self.advance()
                 return ast.Call(type_tok.coord, type_tok.text, [self.unary(depth + 1)])
             inner = self.expr(depth + 1)
+            while self.at(","):
+                # The comma operator: (0.5, 0.5) is 0.5, which fxc then splats.
+                comma = self.advance()
+                inner = self.expr(depth + 1)
+                self.warnings.append(
+                    Diagnostic(
+                        comma.coord,
+                        "comma operator: a parenthesised list is its last value in HLSL (fxc "
+                        "splats it to the declared type); write a constructor such as "
+                        "float2(0.5, 0.5) if a vector was meant",
+                        "FX2020",
+                        "warning",
+                    )
+                )
             self.expect(")", "')'")
             return inner
         if t.text == "{":

@@ -22,7 +22,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from toolchain.diagnostics import Coord, LanternError
+from toolchain.diagnostics import Coord, Diagnostic, LanternError
 from toolchain.frontend.lexer import (
     BINARY_PRECEDENCE,
     EOF,
@@ -53,6 +53,7 @@ class Preprocessed:
     tokens: list[Token]  # ends with an EOF token
     files: list[SourceFile]  # the main file first, then includes in first-use order
     sources: dict[str, SourceFile] = field(default_factory=dict)  # by display name
+    warnings: list[Diagnostic] = field(default_factory=list)
 
 
 def _version_number(version: str) -> int:
@@ -68,6 +69,7 @@ class Preprocessor:
         self.once: set[Path] = set()
         self.stack: list[Path] = []
         self.expansions = 0
+        self.warnings: list[Diagnostic] = []
         builtin = Coord("<built-in>", 0, 0)
         predefined = {"__LANTERN__": "1", "__LANTERN_VERSION__": str(_version_number(version))}
         predefined.update(defines or {})
@@ -85,7 +87,7 @@ class Preprocessor:
         else:
             end = Coord(self.files[0].display, 1, 1)
         out.append(Token(EOF, "", end))
-        return Preprocessed(out, self.files, {f.display: f for f in self.files})
+        return Preprocessed(out, self.files, {f.display: f for f in self.files}, self.warnings)
 
     def _name_of(self, path: Path) -> str:
         try:
@@ -420,7 +422,7 @@ class Preprocessor:
         expanded = self._expand(resolved)
         if not expanded:
             raise LanternError.at(at.coord, f"#{at.text} needs an expression", "FX1115")
-        return _IfExpr(expanded, at).value() != 0
+        return _IfExpr(expanded, at, self.warnings).value() != 0
 
 
 def _spelling(tokens: list[Token]) -> str:
@@ -476,11 +478,12 @@ _BINARY = BINARY_PRECEDENCE
 class _IfExpr:
     """Integer constant expressions of #if (precedence climbing)."""
 
-    def __init__(self, tokens: list[Token], at: Token) -> None:
+    def __init__(self, tokens: list[Token], at: Token, warnings: list[Diagnostic]) -> None:
         self.toks = tokens
         self.k = 0
         self.at = at
         self.depth = 0
+        self.warnings = warnings
 
     def value(self) -> int:
         v = self._ternary()
@@ -575,6 +578,25 @@ class _IfExpr:
                 except ValueError:
                     self._fail(tok, f"#if needs an integer, not {tok.text}")
             if tok.kind == IDENT:
+                after = self._peek()
+                if after is not None and after.text == "(":
+                    # An undefined function-like macro: 0 with its arguments, as
+                    # fxc and MGFX take it, with a warning (C would reject it).
+                    depth = 0
+                    while self.k < len(self.toks):
+                        t = self.toks[self.k]
+                        self.k += 1
+                        depth += {"(": 1, ")": -1}.get(t.text, 0)
+                        if depth == 0:
+                            break
+                    self.warnings.append(
+                        Diagnostic(
+                            tok.coord,
+                            f"{tok.text}(...) in #if is not a defined macro: it counts as 0",
+                            "FX1116",
+                            "warning",
+                        )
+                    )
                 return 0  # an undefined identifier is 0, as in C
             self._fail(tok, f"unexpected {tok.text!r} in #if expression")
             return 0

@@ -150,7 +150,9 @@ def storage_type(type_name: str) -> str:
 _INTEGER = re.compile(r"^(?:bool|int|uint|dword|min16int|min16uint)[1-4]?$")
 
 
-def block_member(name: str, type_name: str, array: list[int] | None = None) -> str:
+def block_member(
+    name: str, type_name: str, array: list[int] | None = None, indexed: bool = False
+) -> str:
     """The uniform block member that stores a parameter.
 
     An integer or bool scalar or vector parameter is stored as float (see
@@ -158,8 +160,16 @@ def block_member(name: str, type_name: str, array: list[int] | None = None) -> s
     ``static const <type> <name> = (<type>)lantern_<name>;``: it keeps its HLSL
     type (``colors[which]`` indexes with an int, not a float, which legacy GLSL
     could not express), and a local of the same name still shadows it.  Arrays
-    keep their name and the float type."""
-    return f"lantern_{name}" if _INTEGER.match(type_name) and not array else name
+    keep their name and the float type.
+
+    A parameter whose code subscripts a vector or matrix inside it
+    (``YGain[i]`` of a float3, ``Mat[row]``, ``Vec4Array[i][j]``) is read
+    through such a copy too (``indexed``): GLSL 120 and ES 100 flatten the block
+    into a ``vec4`` array, where SPIRV-Cross cannot address a component or a
+    strided matrix row by a dynamic index, but can index a private copy."""
+    if indexed or (_INTEGER.match(type_name) and not array):
+        return f"lantern_{name}"
+    return name
 
 
 SWIZZLE = ["", "x", "xy", "xyz", "xyzw"]

@@ -37,7 +37,7 @@ import jinja2
 from toolchain.diagnostics import Diagnostic, LanternError
 from toolchain.frontend import ast, builtins
 from toolchain.frontend.effect import Effect, PassModel, TechniqueModel
-from toolchain.frontend.lexer import Token
+from toolchain.frontend.lexer import IDENT, Token
 from toolchain.translate import wrapper as wrap
 from toolchain.translate.semantics import block_member, storage_type
 
@@ -133,7 +133,8 @@ def _uniform_decls(effect: Effect) -> list[dict[str, object]]:
         mods = [m for m in v.modifiers if m not in _DROP]
         dims = "".join(f"[{n}]" for n in v.array)
         type_ = storage_type(v.type.name)
-        decl = " ".join([*mods, type_, block_member(v.name, v.type.name, v.array)]) + dims
+        member = block_member(v.name, v.type.name, v.array, u.indexed)
+        decl = " ".join([*mods, type_, member]) + dims
         shape = std140_shape(type_, v.array, "row_major" in v.modifiers)
         if offset is not None and shape is not None:
             align, size = shape
@@ -150,16 +151,31 @@ def _aliases(effect: Effect) -> list[dict[str, object]]:
     """``static const int n = (int)lantern_n;`` for each parameter ``block_member`` renames."""
     out: list[dict[str, object]] = []
     for u in effect.uniforms:
-        member = block_member(u.name, u.type, u.array)
+        member = block_member(u.name, u.type, u.array, u.indexed)
         if member != u.name:
             v = u.decl
+            dims = "".join(f"[{n}]" for n in u.array)
+            # An array is copied element by element: SPIRV-Cross cannot load a whole
+            # array out of the flattened block of GLSL 120 / ES 100.
+            value = (
+                "{ " + ", ".join(f"{member}{i}" for i in _subscripts(u.array)) + " }"
+                if u.array
+                else f"({u.type}){member}"
+            )
             out.append(
                 {
                     "line": v.coord.line,
                     "file": _unit_name(effect, v.coord.file),
-                    "decl": f"static const {u.type} {u.name} = ({u.type}){member};",
+                    "decl": f"static const {u.type} {u.name}{dims} = {value};",
                 }
             )
+    return out
+
+
+def _subscripts(dims: list[int]) -> list[str]:
+    out = [""]
+    for n in dims:
+        out = [f"{o}[{i}]" for o in out for i in range(n)]
     return out
 
 
@@ -234,6 +250,7 @@ def _spell(effect: Effect, tokens: list[Token]) -> str:
         elif c.col < col and col > 1:  # tokens of one macro expansion share a coordinate
             parts.append(" ")
             col += 1
-        parts.append(t.text)
+        text = wrap.code_name(t.text) if t.kind == IDENT else t.text
+        parts.append(text)
         col += len(t.text)
     return "".join(parts).lstrip("\n")

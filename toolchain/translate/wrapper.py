@@ -28,11 +28,23 @@ from toolchain.translate.semantics import (
     components,
     matrix_shape,
     split_semantic,
+    storage_type,
     varying_locations,
     vertex_input_locations,
 )
 
 SM2_VERTEX_PROFILES = {"vs_1_1", "vs_2_0", "vs_2_a", "vs_2_x"}
+
+# Names the effect's code may use that the unit cannot keep: glslang compiles the
+# unit with ``-e main --source-entrypoint lantern_main``, so a user function
+# called ``main`` would collide with the entry point (glslang 12 then writes
+# SPIR-V that spirv-val rejects).  The unit spells such a name differently.
+RENAMED = {"main": "lantern_fx_main"}
+
+
+def code_name(name: str) -> str:
+    """How the translation unit spells one of the effect's identifiers."""
+    return RENAMED.get(name, name)
 
 
 @dataclass
@@ -239,7 +251,7 @@ def vertex_wrapper(
         name = f"a_{s.semantic}"
         params.append(WrapperParam("in", s.type, name, s.semantic, locations[s.semantic]))
         body.append(f"{s.path} = {name};")
-    call = f"{sig.function.name}({', '.join(sig.call_args)});"
+    call = f"{code_name(sig.function.name)}({', '.join(sig.call_args)});"
     body.append(f"{sig.returns} r = {call}" if sig.returns else call)
     has_position = False
     seen.clear()
@@ -271,7 +283,11 @@ def vertex_wrapper(
     locations = varying_locations([s.semantic for s in varyings])
     for s in varyings:
         name = f"v_{s.semantic}"
-        params.append(WrapperParam("out", s.type, name, s.semantic, locations[s.semantic]))
+        # Interpolators are float registers in D3D9 (an int output is converted), and
+        # GLSL would need `flat` for an integer varying: every varying is float-based.
+        params.append(
+            WrapperParam("out", storage_type(s.type), name, s.semantic, locations[s.semantic])
+        )
         # D3D9 clamps colour interpolators of SM1/SM2 vertex shaders to [0, 1].
         value = (
             f"saturate({s.path})"
@@ -300,6 +316,9 @@ def pixel_wrapper(sig: Signature, vs: Signature, errors: list[Diagnostic]) -> Wr
     for s in sig.inputs:
         if s.semantic == POSITION:
             body.append(f"{s.path} = ({s.type})0;  // not a varying in SM2/SM3")
+            continue
+        if s.semantic in PIXEL_SYSTEM_VALUES:
+            _system_value(s, params, body)
             continue
         src = written.get(s.semantic)
         if src is None and vs.builtin == builtins.SPRITE:
@@ -332,9 +351,11 @@ def pixel_wrapper(sig: Signature, vs: Signature, errors: list[Diagnostic]) -> Wr
         if s.semantic not in declared:
             declared.add(s.semantic)
             # Declared with the vertex side's type, so GL's by-name linking sees one type.
-            params.append(WrapperParam("in", src.type, name, s.semantic, locations[s.semantic]))
+            params.append(
+                WrapperParam("in", storage_type(src.type), name, s.semantic, locations[s.semantic])
+            )
         body.append(f"{s.path} = {_convert(name, src, s, errors, sig, vs)};")
-    call = f"{sig.function.name}({', '.join(sig.call_args)});"
+    call = f"{code_name(sig.function.name)}({', '.join(sig.call_args)});"
     body.append(f"{sig.returns} r = {call}" if sig.returns else call)
     for s in sig.outputs:
         colour = re.fullmatch(r"COLOR(\d+)", s.semantic)
@@ -368,6 +389,30 @@ def pixel_wrapper(sig: Signature, vs: Signature, errors: list[Diagnostic]) -> Wr
             )
         )
     return Wrapper(params, body)
+
+
+# ps_3_0 system values: the pixel's position (VPOS) and the face it belongs to (VFACE).
+PIXEL_SYSTEM_VALUES = ("VPOS0", "VFACE0")
+
+
+def _system_value(s: Slot, params: list[WrapperParam], body: list[str]) -> None:
+    """VPOS is the pixel's integer (x, y): D3D9 puts pixel centres on integers where
+    GL and Vulkan's FragCoord has them at +0.5, so it is floor(FragCoord.xy).  Its y
+    counts from the top on Vulkan and on GL targets drawn with an upper-left origin
+    (from the bottom on GL's default framebuffer).  VFACE is +1 on front faces and
+    -1 on back faces, as D3D9's sign."""
+    n = components(s.type) or 2
+    if s.semantic == "VPOS0":
+        if not any(p.name == "lantern_FragCoord" for p in params):
+            params.append(WrapperParam("in", "float4", "lantern_FragCoord", "SV_Position", None))
+        body.append(f"{s.path} = {_widen('floor(lantern_FragCoord.xy)', 2, n)}{_swizzle(n, 2)};")
+    else:
+        params.append(WrapperParam("in", "bool", "lantern_FrontFacing", "SV_IsFrontFace", None))
+        body.append(f"{s.path} = ({s.type})(lantern_FrontFacing ? 1.0 : -1.0);")
+
+
+def _swizzle(want: int, have: int) -> str:
+    return f".{SWIZZLE[want]}" if want < have else ""
 
 
 def _widen(value: str, have: int, want: int) -> str:
