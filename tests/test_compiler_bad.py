@@ -78,7 +78,8 @@ def test_bad_input(case: str, lantern_project: Path, lantern_cli: RunLantern) ->
     assert lines == expected
     for line in lines:  # the format every line must have
         assert line.startswith("shaders/"), line
-        assert ": error: " in line and line.endswith("]"), line
+        assert (": error: " in line or ": warning: " in line) and line.endswith("]"), line
+    assert any(": error: " in line for line in lines)
 
 
 def test_check_reports_the_same_errors(lantern_project: Path, lantern_cli: RunLantern) -> None:

@@ -32,6 +32,8 @@ from toolchain.translate.unit import std140_shape
         ("COMPARISON_MIN_MAG_MIP_LINEAR", ("linear", "linear", "linear")),
         ("anisotropic", ("linear", "linear", "linear")),
         ("Min_Mag_Mip_Point", ("point", "point", "point")),
+        ("LINEAR", ("linear", "linear", "linear")),  # MonoGame's one-word shorthand
+        ("Point", ("point", "point", "point")),
     ],
 )
 def test_combined_filter(name: str, expected: tuple[str, str, str]) -> None:
@@ -41,7 +43,8 @@ def test_combined_filter(name: str, expected: tuple[str, str, str]) -> None:
 
 
 @pytest.mark.parametrize(
-    "name", ["LINEAR", "MIN_LINEAR", "MAG_MIN_MIP_POINT", "MIN_MAG_MIP", "MIN_MIN_MAG_MIP_POINT"]
+    "name",
+    ["LINEAR_POINT", "MIN_LINEAR", "MAG_MIN_MIP_POINT", "MIN_MAG_MIP", "MIN_MIN_MAG_MIP_POINT"],
 )
 def test_combined_filter_rejects(name: str) -> None:
     assert _combined_filter(name) is None

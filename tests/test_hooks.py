@@ -324,6 +324,38 @@ def direct(direct_template: Path, tmp_path: Path, tools_env: dict[str, str]) -> 
     return Project(path, {**tools_env, LOG_VAR: str(log)}, log)
 
 
+# The repository's effects and these of its scenes: one effect alone, one effect with bloom,
+# and festival (lamp.fx and fin_lamp.fx objects, with bloom).
+SCENE_SET = ("lamp_face", "lamp_bloom_off", "lamp_bloom_on", "fin_lamp", "festival")
+
+
+@pytest.fixture(scope="session")
+def scenes_template(tmp_path_factory: pytest.TempPathFactory, tools_env: dict[str, str]) -> Path:
+    """A project with this checkout's hlsl/*.fx and the SCENE_SET scenes, built by the snapshot."""
+    project = tmp_path_factory.mktemp("scenes-template") / "project"
+    (project / "hlsl" / "scenes").mkdir(parents=True)
+    for fx in sorted((REPO / "hlsl").glob("*.fx")):
+        shutil.copyfile(fx, project / "hlsl" / fx.name)
+    for name in SCENE_SET:
+        src = REPO / "hlsl" / "scenes" / f"{name}.toml"
+        shutil.copyfile(src, project / "hlsl" / "scenes" / src.name)
+    (project / "pyproject.toml").write_text(
+        '[project]\nname = "consumer"\nversion = "0"\n\n'
+        '[tool.lantern]\nsource = "hlsl"\noutput = "generated"\n'
+    )
+    proc = _lantern(project, tools_env, "build")
+    assert proc.returncode == 0, proc.stderr
+    return project
+
+
+@pytest.fixture
+def scened(scenes_template: Path, tmp_path: Path, tools_env: dict[str, str]) -> Project:
+    path = tmp_path / "project"
+    shutil.copytree(scenes_template, path, symlinks=True)
+    log = tmp_path / "tool-starts.log"
+    return Project(path, {**tools_env, LOG_VAR: str(log)}, log)
+
+
 @pytest.fixture(scope="session")
 def hook_repo(base_env: dict[str, str], snapshot: Snapshot) -> tuple[Path, str]:
     """A git repository holding what pip needs of this checkout, committed deterministically
@@ -625,6 +657,38 @@ def test_fx_render_renders_the_scenes_of_the_changed_effect(direct: Project) -> 
     assert "lamp-face" in scene.stderr
     assert (direct.path / "build" / "report" / "junit.xml").is_file()
     assert direct.starts() == []
+
+
+def _rendered(project: Project, *args: str) -> tuple[str, list[str]]:
+    """``lantern hook fx-render ARGS --backends gl``: the scenes it names, those it rendered."""
+    report = project.path / "build" / "report"
+    shutil.rmtree(report, ignore_errors=True)
+    proc = project.lantern("hook", "fx-render", *args, "--backends", "gl")
+    assert proc.returncode == 0, proc.stderr
+    m = re.search(r"fx-render: \d+ scene\(s\) render the changed effects: (.+)$", proc.stderr, re.M)
+    assert m, proc.stderr
+    cases = json.loads((report / "report.json").read_text())["cases"]
+    return m.group(1), sorted({c["scene"] for c in cases})
+
+
+def test_fx_render_selects_the_scenes_whose_bloom_renders_bloom_fx(scened: Project) -> None:
+    named, rendered = _rendered(scened, "hlsl/bloom.fx")
+    assert named == "festival, lamp-bloom-on"
+    assert rendered == ["festival", "lamp-bloom-on"]
+    # A generated file of bloom.fx concerns the same scenes.
+    named, _ = _rendered(scened, "generated/bloom/BrightPass/Extract/frag.spv")
+    assert named == "festival, lamp-bloom-on"
+    assert scened.starts() == []
+
+
+def test_fx_render_selects_festival_for_each_effect_its_objects_use(scened: Project) -> None:
+    named, rendered = _rendered(scened, "hlsl/lamp.fx")
+    assert named == "festival, lamp-bloom-off, lamp-bloom-on, lamp-face"
+    assert rendered == ["festival", "lamp-bloom-off", "lamp-bloom-on", "lamp-face"]
+    named, rendered = _rendered(scened, "hlsl/fin_lamp.fx")
+    assert named == "festival, fin-lamp"
+    assert rendered == ["festival", "fin-lamp"]
+    assert scened.starts() == []
 
 
 def test_fx_render_refuses_stale_outputs_and_fails_on_a_wrong_picture(direct: Project) -> None:

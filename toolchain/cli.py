@@ -15,7 +15,6 @@ from pathlib import Path
 from typing import NoReturn
 
 from toolchain import __version__
-from toolchain.build.options import BuildOptions
 from toolchain.diagnostics import (
     Diagnostic,
     EnvironmentProblem,
@@ -23,6 +22,7 @@ from toolchain.diagnostics import (
     format_diagnostics,
     sarif_log,
 )
+from toolchain.options import BuildOptions
 
 
 class _Parser(argparse.ArgumentParser):
@@ -53,7 +53,7 @@ def _defines(p: argparse.ArgumentParser) -> None:
 
 
 def _options(args: argparse.Namespace, base: BuildOptions) -> BuildOptions:
-    from toolchain.build.options import parse_define
+    from toolchain.options import parse_define
 
     try:
         extra = dict(parse_define(d) for d in args.define)

@@ -13,8 +13,8 @@ import tomllib
 from dataclasses import dataclass
 from pathlib import Path
 
-from toolchain.build.options import TARGETS, BuildOptions
 from toolchain.diagnostics import EnvironmentProblem
+from toolchain.options import TARGETS, BuildOptions
 
 
 @dataclass(frozen=True)
@@ -88,7 +88,7 @@ def _build_options(pyproject: Path, settings: dict[str, object]) -> BuildOptions
         for k, v in defines.items()
     ):
         raise EnvironmentProblem(
-            f"{pyproject}: tool.lantern.defines must be a table of NAME = \"value\" (or a number)",
+            f'{pyproject}: tool.lantern.defines must be a table of NAME = "value" (or a number)',
             "FX9010",
         )
     return BuildOptions(

@@ -203,7 +203,8 @@ def fx_render(args: argparse.Namespace, config: Config, emit: Emit) -> int:
     chosen = [
         s.name
         for s in scenes
-        if posixpath.normpath(Path(s.effect).as_posix()) in effects or s.path in paths
+        if any(posixpath.normpath(Path(e).as_posix()) in effects for e in s.effects)
+        or s.path in paths
     ]
     if not chosen:
         emit([])

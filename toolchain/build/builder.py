@@ -26,10 +26,10 @@ from typing import TYPE_CHECKING, Any
 
 from toolchain import __version__
 from toolchain.build import manifest as mf
-from toolchain.build.options import BuildOptions
 from toolchain.compile import tools
 from toolchain.diagnostics import Coord, Diagnostic, LanternError
 from toolchain.frontend.source import display_path
+from toolchain.options import DEFAULT_OPTIONS, BuildOptions
 
 if TYPE_CHECKING:  # imported when something compiles, not for a no-op check
     from toolchain.compile.pipeline import PassOutput
@@ -163,7 +163,7 @@ def _capture(fn: Any) -> Any:
 
 
 def plan(
-    source: Path, output: Path, jobs: int | None = None, options: BuildOptions = BuildOptions()
+    source: Path, output: Path, jobs: int | None = None, options: BuildOptions = DEFAULT_OPTIONS
 ) -> Plan:
     """What the output folder should contain.  Compiles only effects whose hash changed."""
     jobs = jobs or os.cpu_count() or 1
@@ -328,7 +328,7 @@ def apply(p: Plan, output: Path, diff: Difference) -> list[str]:
 
 
 def build(
-    source: Path, output: Path, jobs: int | None = None, options: BuildOptions = BuildOptions()
+    source: Path, output: Path, jobs: int | None = None, options: BuildOptions = DEFAULT_OPTIONS
 ) -> tuple[Plan, list[str]]:
     with build_lock(output):
         p = plan(source, output, jobs, options)
@@ -339,7 +339,7 @@ def build(
 
 
 def check(
-    source: Path, output: Path, jobs: int | None = None, options: BuildOptions = BuildOptions()
+    source: Path, output: Path, jobs: int | None = None, options: BuildOptions = DEFAULT_OPTIONS
 ) -> tuple[Plan, Difference]:
     p = plan(source, output, jobs, options)
     if p.diagnostics:
@@ -348,7 +348,7 @@ def check(
 
 
 def build_one(
-    path: Path, output: Path, jobs: int | None = None, options: BuildOptions = BuildOptions()
+    path: Path, output: Path, jobs: int | None = None, options: BuildOptions = DEFAULT_OPTIONS
 ) -> tuple[Plan, list[str]]:
     """``lantern compile``: one effect, its folder as the source root, into ``output``."""
     source = path.parent

@@ -14,9 +14,12 @@ Schema (version 1)::
           "uniform_block": {"name": "Globals", "instance": "globals", "set": 0,
                             "binding": 0, "size": bytes, "legacy_array": "Globals[N]"},
           "uniforms": [{"name", "type", "array", "semantic", "register", "offset",
-                        "size", "matrix_layout", "default", "annotations"}],
+                        "size", "matrix_layout", "default", "annotations",
+                        "builtin"?, "fields"?}],  # fields: a struct's members,
+                                                  # {"name", "type", "array", "offset"}
           "textures": [{"name", "type", "annotations"}],
-          "samplers": [{"name", "type", "register", "binding", "texture", "states"}],
+          "samplers": [{"name", "type", "register", "binding", "texture", "states",
+                        "glsl_name"?}],   # glsl_name: when the GLSL spells it otherwise
           "warnings": [{"file", "line", "col", "code", "message"}],   # only when any
           "techniques": [{"name", "annotations", "passes": [{
               "name", "annotations", "render_states": [[state, value]],
@@ -50,12 +53,13 @@ from toolchain.compile.conventions import CONVENTIONS
 from toolchain.compile.dialects import DIALECTS
 from toolchain.compile.spirv import BLOCK_INSTANCE_NAME, Member
 from toolchain.diagnostics import Coord, Diagnostic
-from toolchain.translate.semantics import block_member, components
+from toolchain.translate.names import sampler_name
+from toolchain.translate.semantics import block_member, components, std140_shape, struct_fields
 
 if TYPE_CHECKING:  # the no-op check path reads manifests without the compiler
-    from toolchain.build.options import BuildOptions
     from toolchain.compile.pipeline import PassOutput
     from toolchain.frontend.effect import Effect
+    from toolchain.options import BuildOptions
     from toolchain.translate.unit import Unit
 
 SCHEMA = 1
@@ -124,7 +128,12 @@ def effect_entry(
     for u in effect.uniforms:
         member = offsets.get(block_member(u.name, u.type, u.array, u.indexed))
         row_major = "row_major" in u.modifiers
-        size = _uniform_size(u.type, u.array, row_major)
+        struct = effect.structs.get(u.type)
+        if struct is not None:
+            shape = std140_shape(u.type, u.array, row_major, effect.structs)
+            size = shape[1] if shape else 0
+        else:
+            size = _uniform_size(u.type, u.array, row_major)
         offset = member.offset if member else None
         if offset is not None:
             block_size = max(block_size, offset + size)
@@ -143,6 +152,7 @@ def effect_entry(
                 "default": u.default,
                 "annotations": u.annotations,
                 **({"builtin": u.builtin} if u.builtin else {}),
+                **({"fields": struct_fields(struct, effect.structs)} if struct else {}),
             }
         )
     block_size = (block_size + 15) // 16 * 16
@@ -159,6 +169,7 @@ def effect_entry(
             "binding": 1 + s.register,
             "texture": s.texture,
             "states": s.states,
+            **({"glsl_name": sampler_name(s.name)} if sampler_name(s.name) != s.name else {}),
         }
         for s in effect.samplers
     ]
@@ -259,7 +270,9 @@ def warnings_of(entry: dict[str, Any], display: Callable[[str], str]) -> list[Di
     """The warnings an effect's manifest entry records; ``display`` turns a
     source-root path into the path diagnostics show."""
     return [
-        Diagnostic(Coord(display(w["file"]), w["line"], w["col"]), w["message"], w["code"], "warning")
+        Diagnostic(
+            Coord(display(w["file"]), w["line"], w["col"]), w["message"], w["code"], "warning"
+        )
         for w in entry.get("warnings", [])
     ]
 

@@ -48,7 +48,7 @@ from toolchain.frontend.effect import Effect, PassModel, TechniqueModel
 from toolchain.translate.unit import Unit
 
 if TYPE_CHECKING:
-    from toolchain.build.options import BuildOptions
+    from toolchain.options import BuildOptions
 
 STAGE_WORD = {"vert": "vertex", "frag": "pixel"}
 WRAPPER_FILE = "lantern-wrapper"  # the #line name of the generated entry wrapper
@@ -180,8 +180,19 @@ def _glslang(
         src.name,
     ]
     result = _tool(effect, t, p, stage, "glslangValidator", args, work)
+    output = result.stdout + result.stderr
     if result.returncode != 0 or not spv.exists():
-        raise LanternError(_glslang_diagnostics(effect, p, stage, result.stdout + result.stderr))
+        raise LanternError(_glslang_diagnostics(effect, p, stage, output))
+    missing = next(
+        (ln.strip() for ln in output.splitlines() if "Missing functionality" in ln), None
+    )
+    if missing is not None:
+        # glslang prints this and exits 0 with SPIR-V that is wrong: never accept it.
+        raise LanternError.at(
+            _stage_coord(p, stage),
+            f"glslang cannot translate {_where(effect, t, p, stage)}: {missing}",
+            "FX4003",
+        )
     data = spirv.name_uniform_block(spv.read_bytes())
     spv.write_bytes(data)
     val = _tool(effect, t, p, stage, "spirv-val", [spv.name], work)

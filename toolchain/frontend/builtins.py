@@ -23,8 +23,8 @@ from __future__ import annotations
 
 from functools import cache
 
-from toolchain.frontend import ast
 from toolchain.diagnostics import Coord
+from toolchain.frontend import ast
 from toolchain.frontend.lexer import EOF, NEWLINE, Token, tokenize
 
 SPRITE = "sprite"

@@ -14,6 +14,7 @@ from pathlib import Path
 
 from toolchain.diagnostics import Coord, Diagnostic, LanternError
 from toolchain.frontend import ast, builtins
+from toolchain.frontend.lexer import NUMBER, Token
 from toolchain.frontend.parser import (
     SAMPLER_TYPES,
     SHADER_TYPES,
@@ -25,8 +26,19 @@ from toolchain.frontend.parser import (
 from toolchain.frontend.preprocessor import Preprocessed, Preprocessor
 from toolchain.translate.semantics import components, matrix_shape
 
+# The *_4_0_level_9_* profiles of MonoGame's DirectX template are Shader Model 2
+# class (Direct3D feature levels 9.1 and 9.3); they compile as SM2 here, with the
+# SV_POSITION / SV_TARGET semantics they use.
 SUPPORTED_PROFILES = {
-    "vert": ["vs_1_1", "vs_2_0", "vs_2_a", "vs_2_x", "vs_3_0"],
+    "vert": [
+        "vs_1_1",
+        "vs_2_0",
+        "vs_2_a",
+        "vs_2_x",
+        "vs_3_0",
+        "vs_4_0_level_9_1",
+        "vs_4_0_level_9_3",
+    ],
     "frag": [
         "ps_1_1",
         "ps_1_2",
@@ -37,6 +49,8 @@ SUPPORTED_PROFILES = {
         "ps_2_b",
         "ps_2_x",
         "ps_3_0",
+        "ps_4_0_level_9_1",
+        "ps_4_0_level_9_3",
     ],
 }
 _PROFILE = re.compile(r"^(vs|ps|gs|hs|ds|cs)_(\d+)_(\w+)$", re.IGNORECASE)
@@ -169,6 +183,26 @@ def load_effect(
 MAX_VARIANTS = 256
 
 
+def _arguments(toks: list[Token], open_: int) -> list[list[Token]]:
+    """The argument token lists of the call whose ``(`` is ``toks[open_]``."""
+    args: list[list[Token]] = [[]]
+    depth = 0
+    for t in toks[open_:]:
+        if t.text in ("(", "[", "{"):
+            depth += 1
+            if depth == 1:
+                continue
+        elif t.text in (")", "]", "}"):
+            depth -= 1
+            if depth == 0:
+                break
+        elif t.text == "," and depth == 1:
+            args.append([])
+            continue
+        args[-1].append(t)
+    return [a for a in args if a]
+
+
 def _combinations(selectors: dict[str, int]) -> list[dict[str, int]]:
     """Every assignment of the selectors, the last one varying fastest."""
     out: list[dict[str, int]] = [{}]
@@ -263,6 +297,7 @@ class _Builder:
                     self.uniform(d)
         self.samplers(pending_samplers)
         self.mark_indexed()
+        self.check_out_arguments()
         for t_index, tech in enumerate(e.tree.techniques):
             self.technique(tech, t_index)
         for t in e.techniques:
@@ -281,9 +316,7 @@ class _Builder:
             raise LanternError(self.errors)
 
     def uniform(self, d: ast.Variable) -> None:
-        if d.type.name == "string" or d.type.name in self.e.structs:
-            if d.type.name in self.e.structs:
-                self.fail(d.coord, f"struct-typed parameter {d.name} is not supported", "FX3010")
+        if d.type.name == "string":
             return
         if d.type.name == "void":
             self.fail(d.coord, f"parameter {d.name} cannot be void", "FX3010")
@@ -520,17 +553,52 @@ class _Builder:
                 k += 1
                 if u is None or toks[k - 2].text == ".":
                     continue
-                subscripts = 0
+                subscripts: list[bool] = []  # per subscript: is it a literal?
                 while k < end and toks[k].text == "[":
-                    depth = 0
+                    first, depth = k, 0
                     while k < end:
                         depth += {"[": 1, "]": -1}.get(toks[k].text, 0)
                         k += 1
                         if depth == 0:
                             break
-                    subscripts += 1
-                if subscripts > len(u.array):
+                    subscripts.append(k - first == 3 and toks[first + 1].kind == NUMBER)
+                # Only a dynamic subscript inside a vector or matrix needs the copy.
+                if not all(subscripts[len(u.array) :]):
                     u.indexed = True
+
+    def check_out_arguments(self) -> None:
+        """A literal passed to an ``out`` / ``inout`` parameter.  fxc rejects it (an
+        out argument must be a variable), and glslang 12 crashes (SIGSEGV) on it, so
+        it is reported here, at the literal, before glslang ever sees it."""
+        outs: dict[str, list[set[int]]] = {}
+        for d in self.e.tree.decls:
+            if isinstance(d, ast.Function):
+                positions = {
+                    i for i, p in enumerate(d.params) if {"out", "inout"} & set(p.modifiers)
+                }
+                outs.setdefault(d.name, []).append(positions)
+        # Overloads: only positions that are out in every overload of the name.
+        common = {n: set.intersection(*sets) for n, sets in outs.items()}
+        common = {n: s for n, s in common.items() if s}
+        if not common:
+            return
+        toks = self.e.pp.tokens
+        for d in self.e.tree.decls:
+            if not isinstance(d, ast.Function) or not d.has_body:
+                continue
+            for k in range(d.span[0], d.span[1] - 1):
+                positions = common.get(toks[k].text)
+                if positions is None or toks[k + 1].text != "(" or toks[k - 1].text == ".":
+                    continue
+                for i, arg in enumerate(_arguments(toks, k + 1)):
+                    literal = [t for t in arg if t.text not in ("-", "+")]
+                    if i in positions and len(literal) == 1 and literal[0].kind == NUMBER:
+                        self.fail(
+                            arg[0].coord,
+                            f"argument {i + 1} of {toks[k].text} is an out parameter: it needs "
+                            f"a variable, not the literal {''.join(t.text for t in arg)}",
+                            "FX3031",
+                        )
 
     # -- shader variables and arrays --------------------------------------------
     def shader_of(

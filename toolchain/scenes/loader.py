@@ -117,6 +117,7 @@ _TABLES: dict[str, dict[str, Any]] = {
 _POSITIVE = {"size", "fov_y", "near", "far", "sigma"}
 _INT_RANGES = {"segments": (3, 256), "rings": (2, 256), "downsample": (1, 8)}
 GEOMETRY_KINDS = ("cube", "spheroid", "quad")
+BLOOM_EFFECT = "bloom.fx"  # the effect a scene's [bloom] chain renders (under the source folder)
 
 
 @dataclass
@@ -156,6 +157,15 @@ class Scene:
     @property
     def effect(self) -> str:
         return ", ".join(dict.fromkeys(o.effect for o in self.objects))
+
+    @property
+    def effects(self) -> tuple[str, ...]:
+        """Every effect the scene renders, as its ``effect`` keys name them (``"lamp.fx"``):
+        the objects' effects in file order, then the bloom chain's, each once."""
+        names = [o.effect for o in self.objects]
+        if self.bloom is not None:
+            names.append(BLOOM_EFFECT)
+        return tuple(dict.fromkeys(names))
 
     @property
     def technique(self) -> str:

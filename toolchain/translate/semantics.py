@@ -38,6 +38,8 @@ from __future__ import annotations
 
 import re
 
+from toolchain.frontend import ast
+
 VERTEX_INPUT_LOCATIONS: dict[str, int] = {
     "POSITION0": 0,
     "BLENDWEIGHT0": 1,
@@ -59,9 +61,19 @@ VARYING_LOCATIONS: dict[str, int] = {
     "BINORMAL0": 15,
 }
 FIRST_EXTRA_VARYING = 16
-MAX_VERTEX_INPUTS = 16  # GL_MAX_VERTEX_ATTRIBS is at least 16; Vulkan's maxVertexInputAttributes too
+MAX_VERTEX_INPUTS = (
+    16  # GL_MAX_VERTEX_ATTRIBS is at least 16; Vulkan's maxVertexInputAttributes too
+)
 POSITION = "POSITION0"  # the vertex position; POSITION1.. are ordinary varyings (vs_3_0)
 POINT_SIZE = "PSIZE0"
+
+
+# The semantics fxc knows for SM1-SM3 stage inputs and outputs: the D3DDECLUSAGE
+# names, plus the pixel shader's system values VPOS and VFACE.
+D3D9_USAGES = (
+    "POSITION", "BLENDWEIGHT", "BLENDINDICES", "NORMAL", "PSIZE", "TEXCOORD", "TANGENT",
+    "BINORMAL", "TESSFACTOR", "POSITIONT", "COLOR", "FOG", "DEPTH", "SAMPLE", "VPOS", "VFACE",
+)  # fmt: skip
 
 
 def vertex_input_locations(semantics: list[str]) -> dict[str, int]:
@@ -99,6 +111,8 @@ def matrix_shape(type_name: str) -> tuple[int, int] | None:
     if not m or not m.group(3):
         return None
     return int(m.group(2)), int(m.group(3))
+
+
 _SEMANTIC = re.compile(r"^([A-Za-z_]+?)(\d*)$")
 _NUMERIC = re.compile(
     r"^(bool|int|uint|dword|half|float|double|min16float|min10float|min16int|min16uint)"
@@ -116,6 +130,7 @@ def canonical(semantic: str) -> str:
         "SV_POSITION": "POSITION",
         "SV_TARGET": "COLOR",
         "SV_DEPTH": "DEPTH",
+        "SV_ISFRONTFACE": "VFACE",
         "TEXCOORD_": "TEXCOORD",
     }.get(base, base)  # noqa: E501
     return f"{base}{int(index)}"
@@ -173,3 +188,69 @@ def block_member(
 
 
 SWIZZLE = ["", "x", "xy", "xyz", "xyzw"]
+
+
+def std140_shape(
+    type_name: str,
+    array: list[int],
+    row_major: bool,
+    structs: dict[str, ast.Struct] | None = None,
+) -> tuple[int, int] | None:
+    """(base alignment, size) in bytes of a parameter under std140; None if unknown.
+
+    glslang packs a cbuffer with HLSL's relaxed vector rule (a ``float3`` may
+    follow a ``float`` at offset 4), which GLSL 330 / ES 300 std140 blocks
+    cannot express, so the unit gives every member its std140 offset as an
+    explicit ``packoffset``.  A matrix is stored as vectors of 16 bytes: the
+    HLSL columns of a ``column_major`` one (the default), the rows of a
+    ``row_major`` one; arrays have a 16-byte stride.  A struct is aligned to 16
+    and padded to a multiple of 16, its members laid out by the same rules."""
+    struct = (structs or {}).get(type_name)
+    if struct is not None:
+        offset = 0
+        for f in struct.fields:
+            shape = std140_shape(
+                storage_type(f.type.name), f.array, "row_major" in f.modifiers, structs
+            )
+            if shape is None:
+                return None
+            offset = -(-offset // shape[0]) * shape[0] + shape[1]
+        size = -(-offset // 16) * 16
+        count = 1
+        for n in array:
+            count *= n
+        return 16, size * count
+    m = _SHAPE.match(type_name)
+    if not m:
+        return None
+    rows, cols = int(m.group(1) or 1), int(m.group(2) or 0)
+    if cols:  # a matrix
+        vectors = rows if row_major else cols
+        align, size = 16, 16 * vectors
+    else:
+        align, size = {1: 4, 2: 8, 3: 16, 4: 16}[rows], 4 * rows
+    if array:
+        count = 1
+        for n in array:
+            count *= n
+        align, size = 16, -(-size // 16) * 16 * count
+    return align, size
+
+
+_SHAPE = re.compile(r"^float([1-4])?(?:x([1-4]))?$")
+
+
+def struct_fields(struct: ast.Struct, structs: dict[str, ast.Struct]) -> list[dict[str, object]]:
+    """The std140 offset of each field of a struct parameter, from the struct's start."""
+    out: list[dict[str, object]] = []
+    offset = 0
+    for f in struct.fields:
+        shape = std140_shape(
+            storage_type(f.type.name), f.array, "row_major" in f.modifiers, structs
+        )
+        if shape is None:
+            return []
+        offset = -(-offset // shape[0]) * shape[0]
+        out.append({"name": f.name, "type": f.type.name, "array": f.array, "offset": offset})
+        offset += shape[1]
+    return out

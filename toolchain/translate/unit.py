@@ -28,7 +28,7 @@ What the unit changes relative to the effect, and why:
 
 from __future__ import annotations
 
-import re
+from collections.abc import Callable
 from dataclasses import dataclass
 from functools import cache
 
@@ -38,8 +38,10 @@ from toolchain.diagnostics import Diagnostic, LanternError
 from toolchain.frontend import ast, builtins
 from toolchain.frontend.effect import Effect, PassModel, TechniqueModel
 from toolchain.frontend.lexer import IDENT, Token
+from toolchain.translate import names
 from toolchain.translate import wrapper as wrap
-from toolchain.translate.semantics import block_member, storage_type
+from toolchain.translate.rewrite import rewrite
+from toolchain.translate.semantics import block_member, std140_shape, storage_type
 
 
 @dataclass
@@ -78,7 +80,9 @@ def translate_pass(
     errors = [d for d in errors if d.severity == "error"]
     if errors:
         raise LanternError(errors)
-    code = emit_code(effect)
+    parameter_types = _parameter_structs(effect)
+    types = emit_code(effect, lambda d: d in parameter_types)
+    code = emit_code(effect, lambda d: d not in parameter_types)
     units = {}
     for stage, wrapper in (("vert", vs_wrap), ("frag", ps_wrap)):
         st = pass_.stages[stage]
@@ -101,11 +105,12 @@ def translate_pass(
                         "file": _unit_name(effect, s.coord.file),
                         "binding": 1 + s.register,
                         "type": s.type,
-                        "name": s.name,
+                        "name": names.sampler_name(s.name),
                         "register": s.register,
                     }
                     for s in effect.samplers
                 ],
+                types=types,
                 code=code,
                 builtin_code=builtins.sprite_code() if st.builtin == builtins.SPRITE else "",
                 builtin_file=builtins.SPRITE_FILE,
@@ -135,7 +140,7 @@ def _uniform_decls(effect: Effect) -> list[dict[str, object]]:
         type_ = storage_type(v.type.name)
         member = block_member(v.name, v.type.name, v.array, u.indexed)
         decl = " ".join([*mods, type_, member]) + dims
-        shape = std140_shape(type_, v.array, "row_major" in v.modifiers)
+        shape = std140_shape(type_, v.array, "row_major" in v.modifiers, effect.structs)
         if offset is not None and shape is not None:
             align, size = shape
             offset = -(-offset // align) * align
@@ -151,8 +156,9 @@ def _aliases(effect: Effect) -> list[dict[str, object]]:
     """``static const int n = (int)lantern_n;`` for each parameter ``block_member`` renames."""
     out: list[dict[str, object]] = []
     for u in effect.uniforms:
-        member = block_member(u.name, u.type, u.array, u.indexed)
-        if member != u.name:
+        name = u.name
+        member = block_member(name, u.type, u.array, u.indexed)
+        if member != name:
             v = u.decl
             dims = "".join(f"[{n}]" for n in u.array)
             # An array is copied element by element: SPIRV-Cross cannot load a whole
@@ -166,7 +172,7 @@ def _aliases(effect: Effect) -> list[dict[str, object]]:
                 {
                     "line": v.coord.line,
                     "file": _unit_name(effect, v.coord.file),
-                    "decl": f"static const {u.type} {u.name}{dims} = {value};",
+                    "decl": f"static const {u.type} {name}{dims} = {value};",
                 }
             )
     return out
@@ -179,35 +185,6 @@ def _subscripts(dims: list[int]) -> list[str]:
     return out
 
 
-def std140_shape(type_name: str, array: list[int], row_major: bool) -> tuple[int, int] | None:
-    """(base alignment, size) in bytes of a parameter under std140; None if unknown.
-
-    glslang packs a cbuffer with HLSL's relaxed vector rule (a ``float3`` may
-    follow a ``float`` at offset 4), which GLSL 330 / ES 300 std140 blocks
-    cannot express, so the unit gives every member its std140 offset as an
-    explicit ``packoffset``.  A matrix is stored as vectors of 16 bytes: the
-    HLSL columns of a ``column_major`` one (the default), the rows of a
-    ``row_major`` one; arrays have a 16-byte stride."""
-    m = _SHAPE.match(type_name)
-    if not m:
-        return None
-    rows, cols = int(m.group(1) or 1), int(m.group(2) or 0)
-    if cols:  # a matrix
-        vectors = rows if row_major else cols
-        align, size = 16, 16 * vectors
-    else:
-        align, size = {1: 4, 2: 8, 3: 16, 4: 16}[rows], 4 * rows
-    if array:
-        count = 1
-        for n in array:
-            count *= n
-        align, size = 16, -(-size // 16) * 16 * count
-    return align, size
-
-
-_SHAPE = re.compile(r"^float([1-4])?(?:x([1-4]))?$")
-
-
 def _kept(effect: Effect, d: ast.Decl) -> bool:
     if isinstance(d, (ast.Struct, ast.Function, ast.Code)):
         return True
@@ -215,29 +192,63 @@ def _kept(effect: Effect, d: ast.Decl) -> bool:
     return "static" in d.modifiers or ("const" in d.modifiers and d.init is not None)
 
 
-def emit_code(effect: Effect) -> str:
-    """The effect's code (structs, functions, statics) re-spelled from tokens under #line markers."""
+def _parameter_structs(effect: Effect) -> list[ast.Decl]:
+    """The structs parameters have as types, and the structs those contain: the unit
+    declares them before the uniform block."""
+    needed: set[str] = set()
+    todo = [u.type for u in effect.uniforms if u.type in effect.structs]
+    while todo:
+        name = todo.pop()
+        if name in needed:
+            continue
+        needed.add(name)
+        todo.extend(
+            f.type.name for f in effect.structs[name].fields if f.type.name in effect.structs
+        )
+    return [d for d in effect.tree.decls if isinstance(d, ast.Struct) and d.name in needed]
+
+
+def emit_code(effect: Effect, include: Callable[[ast.Decl], bool] = lambda d: True) -> str:
+    """The effect's code (structs, functions, statics) re-spelled from tokens under #line
+    markers; ``include`` picks the declarations."""
     out: list[str] = []
     seen: set[tuple[int, int]] = set()
     toks = effect.pp.tokens
+    arrays = {d.name for d in effect.tree.decls if isinstance(d, ast.Variable) and d.array}
+    renamed = names.renames([s.name for s in effect.samplers])
     for d in effect.tree.decls:
-        if not _kept(effect, d):
+        if not _kept(effect, d) or not include(d):
             continue
         span = d.span
         if span in seen:
             continue
         seen.add(span)
-        out.append(_spell(effect, toks[span[0] : span[1]]))
+        code = rewrite(toks[span[0] : span[1]], arrays if isinstance(d, ast.Function) else set())
+        out.append(_spell(effect, code, renamed))
     return "\n".join(out)
 
 
-def _spell(effect: Effect, tokens: list[Token]) -> str:
+def _spell(effect: Effect, tokens: list[Token], renamed: dict[str, str]) -> str:
     parts: list[str] = []
     file = ""
     line = 0
     col = 1
+    after_added = False
     for t in tokens:
         c = t.coord
+        if c.col == 0:  # added by a rewrite: no source position to align to
+            word = t.text[:1].isalnum() or t.text[:1] == "_"
+            if word and not after_added and parts and parts[-1][-1:] not in (" ", "(", "[", "\n"):
+                parts.append(" ")
+            parts.append(renamed.get(t.text, t.text) if t.kind == IDENT else t.text)
+            after_added = True
+            continue
+        if after_added and c.file == file and c.line == line:
+            # Back from added tokens: one space, none after an opening bracket.
+            if parts[-1][-1:] not in ("(", "[") and t.text not in (")", "]", ",", ";", "."):
+                parts.append(" ")
+            col = c.col
+        after_added = False
         if c.file != file or c.line < line or c.line > line + 8:
             parts.append(f'\n#line {c.line} "{_unit_name(effect, c.file)}"\n')
             file, line, col = c.file, c.line, 1
@@ -250,7 +261,6 @@ def _spell(effect: Effect, tokens: list[Token]) -> str:
         elif c.col < col and col > 1:  # tokens of one macro expansion share a coordinate
             parts.append(" ")
             col += 1
-        text = wrap.code_name(t.text) if t.kind == IDENT else t.text
-        parts.append(text)
+        parts.append(renamed.get(t.text, t.text) if t.kind == IDENT else t.text)
         col += len(t.text)
     return "".join(parts).lstrip("\n")

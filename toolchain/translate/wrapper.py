@@ -18,7 +18,9 @@ from dataclasses import dataclass, field
 from toolchain.diagnostics import Coord, Diagnostic
 from toolchain.frontend import ast, builtins
 from toolchain.frontend.effect import Effect, Stage, render_value
+from toolchain.translate.names import code_name
 from toolchain.translate.semantics import (
+    D3D9_USAGES,
     MAX_VERTEX_INPUTS,
     POINT_SIZE,
     POSITION,
@@ -34,17 +36,6 @@ from toolchain.translate.semantics import (
 )
 
 SM2_VERTEX_PROFILES = {"vs_1_1", "vs_2_0", "vs_2_a", "vs_2_x"}
-
-# Names the effect's code may use that the unit cannot keep: glslang compiles the
-# unit with ``-e main --source-entrypoint lantern_main``, so a user function
-# called ``main`` would collide with the entry point (glslang 12 then writes
-# SPIR-V that spirv-val rejects).  The unit spells such a name differently.
-RENAMED = {"main": "lantern_fx_main"}
-
-
-def code_name(name: str) -> str:
-    """How the translation unit spells one of the effect's identifiers."""
-    return RENAMED.get(name, name)
 
 
 @dataclass
@@ -179,12 +170,28 @@ def _collect(
                     )
                 )
                 continue
-            out.extend(_slots(canonical(f.semantic), f.type.name, f"{path}.{f.name}", f.coord))
+            if _known(canonical(f.semantic), f.coord, errors):
+                field_path = f"{path}.{f.name}"
+                out.extend(_slots(canonical(f.semantic), f.type.name, field_path, f.coord))
         return
     if semantic is None:
         errors.append(Diagnostic(coord, f"{what} has no semantic", "FX3020"))
         return
-    out.extend(_slots(canonical(semantic), type_name, path, coord))
+    if _known(canonical(semantic), coord, errors):
+        out.extend(_slots(canonical(semantic), type_name, path, coord))
+
+
+def _known(semantic: str, coord: Coord, errors: list[Diagnostic]) -> bool:
+    if split_semantic(semantic)[0] in D3D9_USAGES:
+        return True
+    errors.append(
+        Diagnostic(
+            coord,
+            f"unknown semantic {semantic}: Shader Model 2/3 stages use {', '.join(D3D9_USAGES)}",
+            "FX3020",
+        )
+    )
+    return False
 
 
 def _slots(semantic: str, type_name: str, path: str, coord: Coord) -> list[Slot]:

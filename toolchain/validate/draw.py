@@ -244,7 +244,7 @@ class _Binder:
         spirv = {st: read(p["stages"][st]["files"]["spv"]["path"]) for st in ("vert", "frag")}
         # glslang drops samplers a pass does not use; bind exactly those it kept.
         used = set(reflect(spirv["vert"]).bindings) | set(reflect(spirv["frag"]).bindings)
-        samplers = [s for s in entry["samplers"] if s["name"] in used]
+        samplers = [s for s in entry["samplers"] if s.get("glsl_name", s["name"]) in used]
         sampled = {s["texture"] for s in entry["samplers"]}
         for key in b.textures:
             if key not in sampled:
@@ -259,7 +259,7 @@ class _Binder:
                 continue
             st = s["states"]
             common: dict[str, Any] = dict(
-                sampler=s["name"],
+                sampler=s.get("glsl_name", s["name"]),
                 binding=s["binding"],
                 min_filter=st["min_filter"],
                 mag_filter=st["mag_filter"],

@@ -16,10 +16,10 @@ from __future__ import annotations
 import json
 from dataclasses import dataclass
 
-from toolchain.compile.dialects import DIALECTS
-
 SPIRV = "spirv"
-TARGETS: tuple[str, ...] = (SPIRV, *DIALECTS)
+# "spirv", then the ids of compile.dialects.DIALECTS in their order (a test keeps the
+# two equal; spelled out here so reading the project's settings imports no compiler).
+TARGETS: tuple[str, ...] = (SPIRV, "330", "120", "100es", "300es", "450")
 
 
 @dataclass(frozen=True)
@@ -30,7 +30,7 @@ class BuildOptions:
     @property
     def dialects(self) -> tuple[str, ...]:
         """The GLSL dialects to write, in the canonical order."""
-        return tuple(d for d in DIALECTS if d in self.targets)
+        return tuple(d for d in TARGETS[1:] if d in self.targets)
 
     @property
     def keeps_spirv(self) -> bool:
@@ -44,6 +44,9 @@ class BuildOptions:
         merged = dict(self.defines)
         merged.update(extra)
         return BuildOptions(self.targets, tuple(sorted(merged.items())))
+
+
+DEFAULT_OPTIONS = BuildOptions()
 
 
 def parse_define(text: str) -> tuple[str, str]:
