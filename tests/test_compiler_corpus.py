@@ -222,11 +222,25 @@ def golden_passes(effect: str) -> list[Path]:
     return sorted(p.parent for p in (GOLDEN / effect).glob("*/*/vert.hlsl"))
 
 
+def skipped_dialects(effect: str, technique: str, pass_: str) -> dict[str, str]:
+    """The optional dialects the golden manifest says a pass skips."""
+    entry = json.loads((GOLDEN / effect / "manifest.json").read_text())
+    t = next(t for t in entry["techniques"] if t["name"] == technique)
+    p = next(p for p in t["passes"] if p["name"] == pass_)
+    skipped: dict[str, str] = p.get("skipped_dialects", {})
+    return skipped
+
+
 def golden_pairs(effect: str) -> Iterator[tuple[str, str, str, str]]:
-    """(pass label, dialect, vertex source, fragment source) of every golden pass."""
+    """(pass label, dialect, vertex source, fragment source) of every golden pass;
+    a dialect the pass skips (and the manifest says so) has no files."""
     for folder in golden_passes(effect):
         label = folder.relative_to(GOLDEN).as_posix()
+        skipped = skipped_dialects(effect, folder.parent.name, folder.name)
         for dialect in DIALECTS:
+            if dialect in skipped:
+                assert not (folder / f"vert.{dialect}.glsl").exists(), label
+                continue
             vert = (folder / f"vert.{dialect}.glsl").read_text()
             frag = (folder / f"frag.{dialect}.glsl").read_text()
             yield label, dialect, vert, frag
@@ -673,3 +687,355 @@ def test_es100_constant_arrays(corpus: CorpusBuild) -> None:
     assert "[](" not in frag
     assert re.search(r"^float _\d+\[5\];$", frag, re.MULTILINE)
     assert "[](" in corpus.text("const_arrays/Blur/Horizontal/frag.120.glsl")
+
+
+# -- real-world constructs, proved by pixels (issue: real XNA/D3D9 effects) ----
+
+
+@pytest.fixture(scope="module")
+def vk() -> Iterator[Any]:
+    from toolchain.engines.base import EngineUnavailable
+    from toolchain.engines.vk import VKEngine
+
+    engine = VKEngine()
+    try:
+        engine.open()
+    except EngineUnavailable as exc:
+        pytest.skip(f"no Vulkan device: {exc}")
+    yield engine
+    engine.close()
+
+
+def _engine(request: pytest.FixtureRequest, backend: str) -> Any:
+    return request.getfixturevalue("vk" if backend == "vk" else "gl")
+
+
+def _uniforms(corpus: CorpusBuild, effect: str, values: dict[str, Any]) -> bytes:
+    """The std140 block: matrices as the HLSL sees them (column_major: their
+    columns are stored), struct fields by the manifest's ``fields``."""
+    entry = corpus.entry(effect)
+    blob = bytearray(entry["uniform_block"]["size"])
+    by_name = {u["name"]: u for u in entry["uniforms"]}
+
+    def put(offset: int, type_: str, value: Any) -> None:
+        v = np.asarray(value, np.float64)
+        if v.ndim == 2:  # a matrix: one 16-byte register per stored vector
+            for i, vec in enumerate(v.T):
+                raw = vec.astype(np.float32).tobytes()
+                blob[offset + 16 * i : offset + 16 * i + len(raw)] = raw
+        else:
+            raw = v.astype(np.float32).tobytes()
+            blob[offset : offset + len(raw)] = raw
+
+    for name, value in values.items():
+        path, _, field = name.partition(".")
+        base, _, index = path.partition("[")
+        u = by_name[base]
+        offset = u["offset"]
+        if index:
+            offset += int(index.rstrip("]")) * (u["size"] // u["array"][0])
+        if field:
+            f = next(f for f in u["fields"] if f["name"] == field)
+            put(offset + f["offset"], f["type"], value)
+        else:
+            put(offset, u["type"], value)
+    return bytes(blob)
+
+
+def _render(
+    request: pytest.FixtureRequest,
+    corpus: CorpusBuild,
+    pass_dir: str,
+    backend: str,
+    vertices: dict[str, Any],
+    values: dict[str, Any],
+    size: int = 8,
+    indices: Any = None,
+) -> Any:
+    dialect = "120" if backend == "gl120" else "330"
+    block = _uniforms(corpus, pass_dir.split("/")[0], values)
+    draw = _draw(corpus, pass_dir, dialect, vertices=vertices, uniform_block=block)
+    draw.width = draw.height = size
+    if indices is not None:
+        draw.indices = indices
+    return _engine(request, backend).render(draw).rgba
+
+
+BACKENDS = ["gl330", "gl120", "vk"]
+
+
+def _const(value: list[float], n: int = 4) -> Any:
+    return np.tile(np.asarray(value, np.float32), (n, 1))
+
+
+@pytest.mark.parametrize("backend", BACKENDS)
+def test_sprite_vertex_shader_renders(
+    request: pytest.FixtureRequest, corpus: CorpusBuild, backend: str
+) -> None:
+    """A PS-only pass draws through the built-in sprite vertex shader: pixel
+    coordinates through SpriteBatch's MatrixTransform (row vector), the vertex
+    colour into COLOR0.  The sprite covers the left half of the target only."""
+    from toolchain.scenes.xna import sprite_batch_matrix
+
+    p = corpus.pass_("sprite_tint", "Colour", "P0")
+    assert p["stages"]["vert"]["builtin"] == "sprite"
+    assert [a["semantic"] for a in p["vertex_inputs"]] == ["COLOR0", "TEXCOORD0", "POSITION0"]
+    assert [v["semantic"] for v in p["varyings"]] == ["COLOR0"]  # what ColourPS reads
+    sprite = np.array([[0, 0, 0, 1], [4, 0, 0, 1], [4, 8, 0, 1], [0, 8, 0, 1]], np.float32)
+    rgba = _render(
+        request,
+        corpus,
+        "sprite_tint/Colour/P0",
+        backend,
+        {
+            "POSITION0": sprite,
+            "COLOR0": _const([0.8, 0.6, 0.4, 1.0]),
+            "TEXCOORD0": _const([0.0, 0.0], 4),
+        },
+        {"MatrixTransform": sprite_batch_matrix(8, 8), "Tint": [1.0, 0.5, 0.25, 1.0]},
+    ).astype(int)
+    expected = np.round(np.array([0.8, 0.3, 0.1, 1.0]) * 255)
+    assert np.abs(rgba[:, :4] - expected).max() <= 1, rgba[0, 0]
+    assert (rgba[:, 4:] == 0).all(), "the sprite spilled past x = 4"
+
+
+def test_sprite_matrix_added_only_when_missing(corpus: CorpusBuild) -> None:
+    own = [u for u in corpus.entry("sprite_tint")["uniforms"] if u["name"] == "MatrixTransform"]
+    assert len(own) == 1 and "builtin" not in own[0]  # the effect's own, shared
+    added = corpus.entry("windows_1252")["uniforms"]
+    assert [(u["name"], u.get("builtin")) for u in added] == [
+        ("Glow", None),
+        ("MatrixTransform", "sprite"),
+    ]
+    grey = corpus.pass_("sprite_tint", "Grey", "P0")["stages"]["vert"]
+    assert grey["profile"] == "vs_3_0"  # ps_3_0 pairs with an SM3 vertex shader
+
+
+@pytest.mark.parametrize("backend", BACKENDS)
+def test_matrix_vertex_input_and_varying(
+    request: pytest.FixtureRequest, corpus: CorpusBuild, backend: str
+) -> None:
+    """float4x4 : TEXCOORD1 arrives one row per register (TEXCOORD1..4); the
+    float3x3 varying travels in TEXCOORD3..5 and the PS reads off-diagonal elements."""
+    p = corpus.pass_("instancing", "Instanced", "P0")
+    assert [(a["semantic"], a["location"]) for a in p["vertex_inputs"]] == [
+        ("POSITION0", 0),
+        ("TEXCOORD1", 9),
+        ("TEXCOORD2", 10),
+        ("TEXCOORD3", 11),
+        ("TEXCOORD4", 12),
+    ]
+    assert [v["semantic"] for v in p["varyings"]] == [
+        "TEXCOORD3",
+        "TEXCOORD4",
+        "TEXCOORD5",
+        "TEXCOORD0",
+    ]
+    rows = [[0.9, 0.2, 0.0, 0.0], [0.1, 0.8, 0.0, 0.0], [0.0, 0.3, 0.6, 0.0], [0.0, 0.0, 0.2, 1.0]]
+    rgba = _render(
+        request,
+        corpus,
+        "instancing/Instanced/P0",
+        backend,
+        {
+            "POSITION0": QUAD,
+            **{f"TEXCOORD{1 + i}": _const(row) for i, row in enumerate(rows)},
+        },
+        {"ViewProjection": np.eye(4)},
+    ).astype(int)
+    expected = np.round(np.array([0.2, 0.1, 0.3, 1.0]) * 255)  # basis[0].y, [1].x, [2].y
+    assert np.abs(rgba[4, 4] - expected).max() <= 1, rgba[4, 4]
+
+
+@pytest.mark.parametrize("backend", BACKENDS)
+def test_narrow_varying_is_padded(
+    request: pytest.FixtureRequest, corpus: CorpusBuild, backend: str
+) -> None:
+    warnings = corpus.entry("widths")["warnings"]
+    assert [(w["code"], w["line"]) for w in warnings] == [("FX3022", 10)]
+    rgba = _render(request, corpus, "widths/Widths/P0", backend, {"POSITION0": QUAD}, {})
+    expected = np.round(np.array([0.25, 0.75, 0.0, 1.0]) * 255)  # z 0, w 1
+    assert np.abs(rgba.reshape(-1, 4).astype(int) - expected).max() <= 1, rgba[0, 0]
+
+
+@pytest.mark.parametrize("backend", BACKENDS)
+def test_tool_gap_rewrites_render(
+    request: pytest.FixtureRequest, corpus: CorpusBuild, backend: str
+) -> None:
+    """Scattered matrix swizzles read the right elements, a float bone index picks
+    bone 2 (the others are zero and would collapse the quad), and a function called
+    main is the pixel shader."""
+    unit = corpus.text("tool_gaps/Skinned/P0/vert.hlsl")
+    assert "float3(View._m30, View._m31, View._m32)" in unit
+    assert "float3(View._41, View._42, View._43)" in unit
+    assert "Bones[(int)(input.Indices.x)]" in unit
+    assert "float4 lantern_fx_main(float3 eye" in corpus.text("tool_gaps/Skinned/P0/frag.hlsl")
+    view = np.zeros((4, 4))
+    view[3, :3] = [0.1, 0.2, 0.05]  # row 3: _m30_m31_m32 and _41_42_43
+    view[:3, 2] = [0.02, 0.04, 0.3]  # column 2: _m02_m12_m22
+    bones = np.zeros((4, 4, 4))
+    bones[2] = np.eye(4)
+    values: dict[str, Any] = {"View": view, "LightColor": [1.0, 0.9, 0.8, 1.0]}
+    values.update({f"Bones[{i}]": bones[i] for i in range(4)})
+    rgba = _render(
+        request,
+        corpus,
+        "tool_gaps/Skinned/P0",
+        backend,
+        {"POSITION0": QUAD, "BLENDINDICES0": _const([2.0, 0.0, 0.0, 0.0])},
+        values,
+    )
+    eye = view[3, :3] * 1.5 + view[:3, 2]
+    expected = np.round(np.append(eye * [1.0, 0.9, 0.8], 1.0) * 255)
+    assert np.abs(rgba.reshape(-1, 4).astype(int) - expected).max() <= 1, rgba[0, 0]
+
+
+@pytest.mark.parametrize("backend", BACKENDS)
+def test_shader_array_variants_render(
+    request: pytest.FixtureRequest, corpus: CorpusBuild, backend: str
+) -> None:
+    t = next(t for t in corpus.entry("shader_arrays")["techniques"] if t["name"] == "Stock")
+    assert [(p["name"], p["variant"]) for p in t["passes"]] == [
+        (f"pass0_ShaderIndex{i}", {"of": "pass0", "select": {"ShaderIndex": i}}) for i in range(4)
+    ]
+    stages = [
+        (p["stages"]["vert"]["entry"], p["stages"]["frag"]["compile_args"]) for p in t["passes"]
+    ]
+    assert stages == [
+        ("PlainVS", ["false"]),
+        ("PlainVS", ["true"]),
+        ("TexturedVS", ["DiffuseSampler", "float2(1, 1)"]),
+        ("TexturedVS", ["DetailSampler", "float2(4, 4)"]),
+    ]
+    tint = [0.2, 0.4, 0.6, 0.8]
+    for index, expected in ((0, [1.0, 1.0, 1.0, 1.0]), (1, tint)):
+        rgba = _render(
+            request,
+            corpus,
+            f"shader_arrays/Stock/pass0_ShaderIndex{index}",
+            backend,
+            {"POSITION0": QUAD},
+            {"WorldViewProj": np.eye(4), "Tint": tint},
+        )
+        want = np.round(np.array(expected) * 255)
+        assert np.abs(rgba.reshape(-1, 4).astype(int) - want).max() <= 1, (index, rgba[0, 0])
+
+
+@pytest.mark.parametrize("backend", BACKENDS)
+def test_struct_parameters_render(
+    request: pytest.FixtureRequest, corpus: CorpusBuild, backend: str
+) -> None:
+    lights = [u for u in corpus.entry("struct_params")["uniforms"] if u["name"] == "Lights"][0]
+    assert [(f["name"], f["offset"]) for f in lights["fields"]] == [
+        ("Position", 0),
+        ("Radius", 12),
+        ("Color", 16),
+    ]
+    values = {
+        "Key.Color": [0.1, 0.2, 0.1, 0.2],
+        "Key.Radius": 0.5,
+        "Ambient": 0.05,
+        "Lights[0].Color": [0.4, 0.0, 0.2, 0.0],
+        "Lights[0].Radius": 1.0,
+        "Lights[1].Color": [0.0, 0.4, 0.2, 0.4],
+        "Lights[1].Radius": 0.5,
+        "MatrixTransform": np.eye(4),  # a PS-only pass: the quad in clip space as it is
+    }
+    sprite = {"POSITION0": QUAD, "COLOR0": _const([1.0] * 4), "TEXCOORD0": _const([0.0] * 2)}
+    rgba = _render(request, corpus, "struct_params/Lit/P0", backend, sprite, values)
+    key = np.array([0.1, 0.2, 0.1, 0.2]) * 0.5 + 0.05
+    # Weights[i + 1] = 0.5, 0.25; Offsets[0].x = 0, Offsets[1].x = 1
+    c = (
+        key
+        + np.array([0.4, 0.0, 0.2, 0.0]) * 0.5 * 1.0
+        + np.array([0.0, 0.4, 0.2, 0.4]) * 0.25 * 1.5
+    )
+    want = np.round(c * 255)
+    assert np.abs(rgba.reshape(-1, 4).astype(int) - want).max() <= 1, rgba[0, 0]
+
+
+def test_real_world_constructs(corpus: CorpusBuild) -> None:
+    entry = corpus.entry("real_world")
+    assert [(w["code"], w["line"]) for w in entry["warnings"]] == [("FX2020", 13), ("FX1116", 18)]
+    names = [u["name"] for u in entry["uniforms"]]
+    assert names[:2] == ["WorldViewProj", "Gains"]  # the cbuffer's members are parameters
+    assert entry["samplers"][0]["glsl_name"] == "lantern_smooth"
+    p = corpus.pass_("real_world", "Morph", "P0")
+    locations = {a["semantic"]: a["location"] for a in p["vertex_inputs"]}
+    assert locations["POSITION1"] not in (0, 2, 6)  # a free location, not a table one
+    assert {v["semantic"]: v["location"] for v in p["varyings"]} == {
+        "NORMAL0": 13,
+        "TANGENT0": 14,
+        "BINORMAL0": 15,
+        "COLOR1": 11,
+    }
+    frag120 = corpus.text("real_world/Morph/P0/frag.120.glsl")
+    assert "floor(gl_FragCoord.xy)" in frag120 and "gl_FrontFacing" in frag120
+    assert "uniform sampler2D lantern_smooth;" in frag120
+    vert120 = corpus.text("real_world/Morph/P0/vert.120.glsl")
+    assert "lantern_determinant(mat3(" in vert120
+    assert not re.search(r"(?<!lantern_)determinant\(", vert120)
+
+
+def test_optional_dialect_skipped_with_warning(corpus: CorpusBuild) -> None:
+    entry = corpus.entry("es100_optional")
+    split = corpus.pass_("es100_optional", "Split", "P0")
+    assert list(split["skipped_dialects"]) == ["100es"]
+    assert "100es" not in split["stages"]["frag"]["files"]
+    assert [w["code"] for w in entry["warnings"]] == ["FX5004"]
+    normals = corpus.pass_("es100_optional", "Normals", "P0")
+    assert "skipped_dialects" not in normals  # the non-square product was lowered
+    vert = corpus.text("es100_optional/Normals/P0/vert.100es.glsl")
+    assert "mat3x4" not in vert and "mat4(" in vert
+
+
+def test_windows_1252_source(corpus: CorpusBuild) -> None:
+    warnings = corpus.entry("windows_1252")["warnings"]
+    assert warnings == [
+        {
+            "file": "windows_1252.fx",
+            "line": 1,
+            "col": 4,
+            "code": "FX1006",
+            "message": "not UTF-8 (byte 0x93): read as Windows-1252, as fxc reads the ANSI code "
+            "page; save the file as UTF-8 to silence this",
+        }
+    ]
+
+
+def test_shared_registers(corpus: CorpusBuild) -> None:
+    samplers = {s["name"]: s["register"] for s in corpus.entry("shared_registers")["samplers"]}
+    assert samplers == {"SceneSampler": "s0", "MaskSampler": "s1", "OverlaySampler": "s0"}
+    frag = corpus.text("shared_registers/Overlay/P0/frag.450.glsl")
+    assert "OverlaySampler" in frag and "SceneSampler" not in frag
+
+
+def test_sas_annotations_kept(corpus: CorpusBuild) -> None:
+    entry = corpus.entry("sas")
+    t = entry["techniques"][0]
+    assert t["annotations"]["Script"] == (
+        "RenderColorTarget0=SceneMap;ClearSetColor=ClearColor;Clear=Color;"
+        "ScriptExternal=color;Pass=Glow;"
+    )
+    assert t["passes"][0]["annotations"]["Script"] == "RenderColorTarget0=;Draw=Buffer;"
+    script = next(u for u in entry["uniforms"] if u["name"] == "Script")
+    assert (
+        script["semantic"] == "STANDARDSGLOBAL" and script["annotations"]["ScriptClass"] == "scene"
+    )
+    glow = next(u for u in entry["uniforms"] if u["name"] == "GlowStrength")
+    assert glow["annotations"]["UIName"] == "Glow strength"
+    assert entry["textures"][0]["annotations"]["Format"] == "A8R8G8B8"
+
+
+def test_profiles_mix(corpus: CorpusBuild) -> None:
+    profiles = {
+        (t["name"], p["name"]): (p["stages"]["vert"]["profile"], p["stages"]["frag"]["profile"])
+        for t in corpus.entry("profiles_mix")["techniques"]
+        for p in t["passes"]
+    }
+    assert profiles == {
+        ("SM1", "pass0"): ("vs_1_1", "ps_1_4"),
+        ("SM2x", "A"): ("vs_2_0", "ps_2_b"),
+        ("SM2x", "B"): ("vs_2_0", "ps_2_a"),
+        ("Level9", "P0"): ("vs_4_0_level_9_1", "ps_4_0_level_9_3"),
+    }

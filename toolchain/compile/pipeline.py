@@ -225,7 +225,16 @@ def _glslang_diagnostics(effect: Effect, p: PassModel, stage: str, text: str) ->
         if msg.startswith("'' : compilation terminated") or "compilation errors" in msg:
             continue
         msg = re.sub(r"\s+", " ", msg)
-        if name in by_name:
+        if diags and msg == "'declaration' : Expected":
+            continue  # the parser's follow-on after the error already reported
+        if name in by_name and msg == "';' : Expected":
+            # glslang notices a missing ';' at the next token, often on the next
+            # line: point at the end of the statement that lacks it.
+            number, col = _end_of_previous(texts[name], number, cols.get((name, number), 1))
+            diags.append(
+                Diagnostic(Coord(by_name[name], number, col), "glslang: expected ';'", "FX4001")
+            )
+        elif name in by_name:
             col = _token_column(texts[name], number, msg) or cols.get((name, number), 1)
             diags.append(Diagnostic(Coord(by_name[name], number, col), f"glslang: {msg}", "FX4001"))
         elif name == WRAPPER_FILE:  # inside the generated wrapper: blame the entry point
@@ -247,6 +256,19 @@ def _glslang_diagnostics(effect: Effect, p: PassModel, stage: str, text: str) ->
     for d in diags:
         unique.setdefault((d.coord.file, d.coord.line), d)
     return list(unique.values())
+
+
+def _end_of_previous(text: str, line: int, col: int) -> tuple[int, int]:
+    """Where a ';' is missing: the end of the previous code line when that line ends
+    a statement without one (not with ';', '{', '}' or ','), else glslang's place."""
+    lines = text.splitlines()
+    for n in range(min(line - 1, len(lines)), 0, -1):
+        code = lines[n - 1].split("//")[0].rstrip()
+        if code.strip():
+            if code.lstrip().startswith("#") or code[-1] in ";{},":
+                break
+            return n, len(code) + 1
+    return line, col
 
 
 def _token_column(text: str, line: int, message: str) -> int | None:

@@ -587,12 +587,12 @@ class _Builder:
             if not isinstance(d, ast.Function) or not d.has_body:
                 continue
             for k in range(d.span[0], d.span[1] - 1):
-                positions = common.get(toks[k].text)
-                if positions is None or toks[k + 1].text != "(" or toks[k - 1].text == ".":
+                out_at = common.get(toks[k].text)
+                if out_at is None or toks[k + 1].text != "(" or toks[k - 1].text == ".":
                     continue
                 for i, arg in enumerate(_arguments(toks, k + 1)):
                     literal = [t for t in arg if t.text not in ("-", "+")]
-                    if i in positions and len(literal) == 1 and literal[0].kind == NUMBER:
+                    if i in out_at and len(literal) == 1 and literal[0].kind == NUMBER:
                         self.fail(
                             arg[0].coord,
                             f"argument {i + 1} of {toks[k].text} is an out parameter: it needs "

@@ -62,3 +62,18 @@ def rotation(axis: str, degrees: float) -> Matrix:
     i, j = {"x": (1, 2), "y": (2, 0), "z": (0, 1)}[axis]
     m[i, i], m[i, j], m[j, i], m[j, j] = c, s, -s, c
     return m
+
+
+def sprite_batch_matrix(width: int, height: int) -> Matrix:
+    """SpriteBatch's ``MatrixTransform`` for a ``width`` x ``height`` target: pixel
+    (0, 0) at the top-left corner to clip (-1, 1), (width, height) to (1, -1), z
+    kept (the sprite's layer depth), as SpriteBatch builds it with
+    ``Matrix.CreateOrthographicOffCenter(0, w, h, 0, 0, -1)`` (row vectors).
+    XNA on Direct3D 9 also shifts it by half a pixel; that offset is the render
+    conventions' business, not this matrix's."""
+    m = np.zeros((4, 4))
+    m[0, 0] = 2.0 / width
+    m[1, 1] = -2.0 / height
+    m[2, 2] = 1.0
+    m[3] = (-1.0, 1.0, 0.0, 1.0)
+    return m

@@ -96,10 +96,22 @@ def _close(tokens: list[Token], open_: int) -> int:
 
 
 def _integral(index: list[Token], integers: set[str]) -> bool:
+    """A subscript that is an integer already: a literal, an int name, or a whole
+    expression cast with (int) / (uint)."""
+    if [t.text for t in index[:3]] in (["(", "int", ")"], ["(", "uint", ")"]):
+        depth = 0
+        for t in index[3:]:
+            depth += {"(": 1, "[": 1, ")": -1, "]": -1}.get(t.text, 0)
+            if depth == 0 and t.text in _BINARY:
+                return False
+        return True
     if len(index) != 1:
         return False
     t = index[0]
     return (t.kind == NUMBER and "." not in t.text) or t.text in integers
+
+
+_BINARY = {"+", "-", "*", "/", "%", "?", ":", "&", "|", "^", "<<", ">>", "&&", "||", "<", ">"}
 
 
 def _int_cast(coord: Coord) -> list[Token]:

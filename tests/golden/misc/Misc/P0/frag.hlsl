@@ -60,7 +60,7 @@ float4 MiscPS(VSOut input) : COLOR0
         c.rgb *= tint;
     }
     c.rgb = floor(c.rgb * bandCount) / bandCount;
-    c.rgb *= palette[bandCount - 1].rgb;
+    c.rgb *= palette[(int)(bandCount - 1)].rgb;
     return c * float4(u, v, 1, 1);
 }
 #line 54 "misc.fx"

@@ -1,0 +1,13 @@
+#version 330
+#ifdef GL_ARB_shading_language_420pack
+#extension GL_ARB_shading_language_420pack : require
+#endif
+
+in vec3 v_TEXCOORD0;
+layout(location = 0) out vec4 o_COLOR0;
+
+void main()
+{
+    o_COLOR0 = vec4((v_TEXCOORD0 * 0.5) + vec3(0.5), 1.0);
+}
+

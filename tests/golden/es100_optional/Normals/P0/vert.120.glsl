@@ -1,0 +1,18 @@
+#version 120
+#ifdef GL_ARB_shading_language_420pack
+#extension GL_ARB_shading_language_420pack : require
+#endif
+
+uniform vec4 Globals[4];
+attribute vec4 a_POSITION0;
+attribute vec3 a_NORMAL0;
+varying vec3 v_TEXCOORD0;
+
+void main()
+{
+    mat4 _111 = transpose(mat4(Globals[0], Globals[1], Globals[2], Globals[3]));
+    gl_Position = a_POSITION0 * mat4(Globals[0], Globals[1], Globals[2], Globals[3]);
+    v_TEXCOORD0 = (mat3x4(_111[0], _111[1], _111[2]) * a_NORMAL0).xyz;
+    gl_Position.z = 2.0 * gl_Position.z - gl_Position.w;
+}
+

@@ -1,0 +1,13 @@
+#version 120
+#ifdef GL_ARB_shading_language_420pack
+#extension GL_ARB_shading_language_420pack : require
+#endif
+
+varying vec3 v_TEXCOORD0;
+
+void main()
+{
+    gl_FragData[0] = vec4(v_TEXCOORD0, 1.0);
+    gl_FragData[1] = vec4(0.5, 0.5, 0.5, 1.0);
+}
+

@@ -1,0 +1,14 @@
+#version 300 es
+precision mediump float;
+precision highp int;
+
+in highp vec3 v_TEXCOORD0;
+layout(location = 0) out highp vec4 o_COLOR0;
+layout(location = 1) out highp vec4 o_COLOR1;
+
+void main()
+{
+    o_COLOR0 = vec4(v_TEXCOORD0, 1.0);
+    o_COLOR1 = vec4(0.5, 0.5, 0.5, 1.0);
+}
+

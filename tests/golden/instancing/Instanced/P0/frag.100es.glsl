@@ -1,0 +1,13 @@
+#version 100
+precision mediump float;
+precision highp int;
+
+varying highp vec3 v_TEXCOORD3;
+varying highp vec3 v_TEXCOORD4;
+varying highp vec3 v_TEXCOORD5;
+
+void main()
+{
+    gl_FragData[0] = vec4(v_TEXCOORD3.y, v_TEXCOORD4.x, v_TEXCOORD5.y, 1.0);
+}
+

@@ -1,0 +1,26 @@
+#version 120
+#ifdef GL_ARB_shading_language_420pack
+#extension GL_ARB_shading_language_420pack : require
+#endif
+
+uniform vec4 Globals[4];
+attribute vec4 a_POSITION0;
+attribute vec4 a_TEXCOORD1;
+attribute vec4 a_TEXCOORD2;
+attribute vec4 a_TEXCOORD3;
+attribute vec4 a_TEXCOORD4;
+varying vec3 v_TEXCOORD3;
+varying vec3 v_TEXCOORD4;
+varying vec3 v_TEXCOORD5;
+varying vec2 v_TEXCOORD0;
+
+void main()
+{
+    gl_Position = (mat4(a_TEXCOORD1, a_TEXCOORD2, a_TEXCOORD3, a_TEXCOORD4) * a_POSITION0) * mat4(Globals[0], Globals[1], Globals[2], Globals[3]);
+    v_TEXCOORD3 = a_TEXCOORD1.xyz;
+    v_TEXCOORD4 = a_TEXCOORD2.xyz;
+    v_TEXCOORD5 = a_TEXCOORD3.xyz;
+    v_TEXCOORD0 = a_POSITION0.xy;
+    gl_Position.z = 2.0 * gl_Position.z - gl_Position.w;
+}
+

@@ -1,0 +1,26 @@
+#version 450
+
+layout(set = 0, binding = 0, std140) uniform Globals
+{
+    layout(row_major) mat4 ViewProjection;
+} globals;
+
+layout(location = 0) in vec4 a_POSITION0;
+layout(location = 9) in vec4 a_TEXCOORD1;
+layout(location = 10) in vec4 a_TEXCOORD2;
+layout(location = 11) in vec4 a_TEXCOORD3;
+layout(location = 12) in vec4 a_TEXCOORD4;
+layout(location = 3) out vec3 v_TEXCOORD3;
+layout(location = 4) out vec3 v_TEXCOORD4;
+layout(location = 5) out vec3 v_TEXCOORD5;
+layout(location = 0) out vec2 v_TEXCOORD0;
+
+void main()
+{
+    gl_Position = globals.ViewProjection * (mat4(a_TEXCOORD1, a_TEXCOORD2, a_TEXCOORD3, a_TEXCOORD4) * a_POSITION0);
+    v_TEXCOORD3 = a_TEXCOORD1.xyz;
+    v_TEXCOORD4 = a_TEXCOORD2.xyz;
+    v_TEXCOORD5 = a_TEXCOORD3.xyz;
+    v_TEXCOORD0 = a_POSITION0.xy;
+}
+

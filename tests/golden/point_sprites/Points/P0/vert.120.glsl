@@ -1,0 +1,18 @@
+#version 120
+#ifdef GL_ARB_shading_language_420pack
+#extension GL_ARB_shading_language_420pack : require
+#endif
+
+uniform vec4 Globals[5];
+attribute vec4 a_POSITION0;
+attribute vec4 a_COLOR0;
+varying vec4 v_COLOR0;
+
+void main()
+{
+    gl_Position = a_POSITION0 * mat4(Globals[0], Globals[1], Globals[2], Globals[3]);
+    gl_PointSize = Globals[4].x * a_COLOR0.w;
+    v_COLOR0 = clamp(a_COLOR0, vec4(0.0), vec4(1.0));
+    gl_Position.z = 2.0 * gl_Position.z - gl_Position.w;
+}
+

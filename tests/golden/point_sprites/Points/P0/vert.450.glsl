@@ -1,0 +1,19 @@
+#version 450
+
+layout(set = 0, binding = 0, std140) uniform Globals
+{
+    layout(row_major) mat4 WorldViewProjection;
+    float PointScale;
+} globals;
+
+layout(location = 0) in vec4 a_POSITION0;
+layout(location = 3) in vec4 a_COLOR0;
+layout(location = 10) out vec4 v_COLOR0;
+
+void main()
+{
+    gl_Position = globals.WorldViewProjection * a_POSITION0;
+    gl_PointSize = globals.PointScale * a_COLOR0.w;
+    v_COLOR0 = clamp(a_COLOR0, vec4(0.0), vec4(1.0));
+}
+

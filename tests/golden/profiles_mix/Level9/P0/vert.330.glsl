@@ -1,0 +1,20 @@
+#version 330
+#ifdef GL_ARB_shading_language_420pack
+#extension GL_ARB_shading_language_420pack : require
+#endif
+
+layout(binding = 0, std140) uniform Globals
+{
+    layout(row_major) mat4 WorldViewProj;
+} globals;
+
+layout(location = 0) in vec4 a_POSITION0;
+
+mat4 spvWorkaroundRowMajor(mat4 wrap) { return wrap; }
+
+void main()
+{
+    gl_Position = spvWorkaroundRowMajor(globals.WorldViewProj) * a_POSITION0;
+    gl_Position.z = 2.0 * gl_Position.z - gl_Position.w;
+}
+

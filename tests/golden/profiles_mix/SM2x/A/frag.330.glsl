@@ -1,0 +1,12 @@
+#version 330
+#ifdef GL_ARB_shading_language_420pack
+#extension GL_ARB_shading_language_420pack : require
+#endif
+
+layout(location = 0) out vec4 o_COLOR0;
+
+void main()
+{
+    o_COLOR0 = vec4(0.5, 0.25, 1.0, 1.0);
+}
+

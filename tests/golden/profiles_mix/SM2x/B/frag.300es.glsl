@@ -1,0 +1,11 @@
+#version 300 es
+precision mediump float;
+precision highp int;
+
+layout(location = 0) out highp vec4 o_COLOR0;
+
+void main()
+{
+    o_COLOR0 = vec4(0.5, 0.25, 1.0, 1.0);
+}
+

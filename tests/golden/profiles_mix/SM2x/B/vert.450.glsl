@@ -1,0 +1,14 @@
+#version 450
+
+layout(set = 0, binding = 0, std140) uniform Globals
+{
+    layout(row_major) mat4 WorldViewProj;
+} globals;
+
+layout(location = 0) in vec4 a_POSITION0;
+
+void main()
+{
+    gl_Position = globals.WorldViewProj * a_POSITION0;
+}
+

@@ -1,0 +1,19 @@
+#version 100
+precision mediump float;
+precision highp int;
+
+uniform highp vec4 Globals[6];
+uniform highp sampler2D lantern_smooth;
+
+varying highp vec3 v_NORMAL0;
+varying highp vec4 v_TANGENT0;
+varying highp vec3 v_BINORMAL0;
+varying highp vec4 v_COLOR1;
+highp vec3 Gains;
+
+void main()
+{
+    Gains = Globals[4].xyz;
+    gl_FragData[0] = (texture2D(lantern_smooth, floor(gl_FragCoord.xy) * vec2(0.015625)) * Gains[int(Globals[5].z)]) + (vec4((v_NORMAL0 + v_TANGENT0.xyz) + v_BINORMAL0, v_COLOR1.w) * (((gl_FrontFacing ? 1.0 : (-1.0)) > 0.0) ? 1.0 : 0.5));
+}
+

@@ -1,0 +1,27 @@
+#version 300 es
+precision mediump float;
+precision highp int;
+
+layout(std140) uniform Globals
+{
+    layout(row_major) highp mat4 WorldViewProj;
+    highp vec3 lantern_Gains;
+    highp vec2 Center;
+    highp float Channel;
+} globals;
+
+uniform highp sampler2D lantern_smooth;
+
+in highp vec3 v_NORMAL0;
+in highp vec4 v_TANGENT0;
+in highp vec3 v_BINORMAL0;
+in highp vec4 v_COLOR1;
+layout(location = 0) out highp vec4 o_COLOR0;
+highp vec3 Gains;
+
+void main()
+{
+    Gains = globals.lantern_Gains;
+    o_COLOR0 = (texture(lantern_smooth, floor(gl_FragCoord.xy) * vec2(0.015625)) * Gains[int(globals.Channel)]) + (vec4((v_NORMAL0 + v_TANGENT0.xyz) + v_BINORMAL0, v_COLOR1.w) * (((gl_FrontFacing ? 1.0 : (-1.0)) > 0.0) ? 1.0 : 0.5));
+}
+

@@ -1,0 +1,30 @@
+#version 450
+
+layout(set = 0, binding = 0, std140) uniform Globals
+{
+    layout(row_major) mat4 WorldViewProj;
+    vec3 lantern_Gains;
+    vec2 Center;
+    float Channel;
+} globals;
+
+layout(location = 0) in vec4 a_POSITION0;
+layout(location = 1) in vec4 a_POSITION1;
+layout(location = 2) in vec3 a_NORMAL0;
+layout(location = 6) in vec4 a_TANGENT0;
+layout(location = 13) out vec3 v_NORMAL0;
+layout(location = 14) out vec4 v_TANGENT0;
+layout(location = 15) out vec3 v_BINORMAL0;
+layout(location = 11) out vec4 v_COLOR1;
+vec3 Gains;
+
+void main()
+{
+    Gains = globals.lantern_Gains;
+    gl_Position = globals.WorldViewProj * mix(a_POSITION0, a_POSITION1, vec4(globals.Center.x));
+    v_NORMAL0 = a_NORMAL0;
+    v_TANGENT0 = a_TANGENT0;
+    v_BINORMAL0 = cross(a_NORMAL0, a_TANGENT0.xyz);
+    v_COLOR1 = vec4(Gains, determinant(mat3(globals.WorldViewProj[0].xyz, globals.WorldViewProj[1].xyz, globals.WorldViewProj[2].xyz)));
+}
+

@@ -1,0 +1,10 @@
+#version 100
+precision mediump float;
+precision highp int;
+
+uniform highp vec4 Globals[14];
+void main()
+{
+    gl_FragData[0] = Globals[4].xyzw;
+}
+

@@ -1,0 +1,20 @@
+#version 300 es
+precision mediump float;
+precision highp int;
+
+layout(std140) uniform Globals
+{
+    layout(row_major) highp mat4 WorldViewProj;
+    highp vec4 Tint;
+    highp float VSIndices[4];
+    highp float PSIndices[4];
+    highp float lantern_ShaderIndex;
+} globals;
+
+layout(location = 0) out highp vec4 o_COLOR0;
+
+void main()
+{
+    o_COLOR0 = globals.Tint.xyzw;
+}
+

@@ -1,0 +1,12 @@
+#version 120
+#ifdef GL_ARB_shading_language_420pack
+#extension GL_ARB_shading_language_420pack : require
+#endif
+
+vec4 _72;
+
+void main()
+{
+    gl_FragData[0] = vec4(vec4(1.0).x, vec4(1.0).y, vec4(1.0).z, vec4(1.0).w);
+}
+

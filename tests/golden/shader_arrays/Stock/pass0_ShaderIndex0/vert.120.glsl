@@ -1,0 +1,14 @@
+#version 120
+#ifdef GL_ARB_shading_language_420pack
+#extension GL_ARB_shading_language_420pack : require
+#endif
+
+uniform vec4 Globals[14];
+attribute vec4 a_POSITION0;
+
+void main()
+{
+    gl_Position = a_POSITION0 * mat4(Globals[0], Globals[1], Globals[2], Globals[3]);
+    gl_Position.z = 2.0 * gl_Position.z - gl_Position.w;
+}
+

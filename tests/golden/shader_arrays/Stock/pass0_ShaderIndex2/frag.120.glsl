@@ -1,0 +1,15 @@
+#version 120
+#ifdef GL_ARB_shading_language_420pack
+#extension GL_ARB_shading_language_420pack : require
+#endif
+
+uniform vec4 Globals[14];
+uniform sampler2D DiffuseSampler;
+
+varying vec2 v_TEXCOORD0;
+
+void main()
+{
+    gl_FragData[0] = texture2D(DiffuseSampler, v_TEXCOORD0) * Globals[4];
+}
+

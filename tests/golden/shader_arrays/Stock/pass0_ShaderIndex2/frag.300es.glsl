@@ -1,0 +1,23 @@
+#version 300 es
+precision mediump float;
+precision highp int;
+
+layout(std140) uniform Globals
+{
+    layout(row_major) highp mat4 WorldViewProj;
+    highp vec4 Tint;
+    highp float VSIndices[4];
+    highp float PSIndices[4];
+    highp float lantern_ShaderIndex;
+} globals;
+
+uniform highp sampler2D DiffuseSampler;
+
+in highp vec2 v_TEXCOORD0;
+layout(location = 0) out highp vec4 o_COLOR0;
+
+void main()
+{
+    o_COLOR0 = texture(DiffuseSampler, v_TEXCOORD0) * globals.Tint;
+}
+

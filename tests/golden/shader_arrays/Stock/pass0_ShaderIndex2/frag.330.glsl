@@ -1,0 +1,24 @@
+#version 330
+#ifdef GL_ARB_shading_language_420pack
+#extension GL_ARB_shading_language_420pack : require
+#endif
+
+layout(binding = 0, std140) uniform Globals
+{
+    layout(row_major) mat4 WorldViewProj;
+    vec4 Tint;
+    float VSIndices[4];
+    float PSIndices[4];
+    float lantern_ShaderIndex;
+} globals;
+
+layout(binding = 1) uniform sampler2D DiffuseSampler;
+
+in vec2 v_TEXCOORD0;
+layout(location = 0) out vec4 o_COLOR0;
+
+void main()
+{
+    o_COLOR0 = texture(DiffuseSampler, v_TEXCOORD0) * globals.Tint;
+}
+

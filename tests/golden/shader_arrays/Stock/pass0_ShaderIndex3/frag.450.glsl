@@ -1,0 +1,21 @@
+#version 450
+
+layout(set = 0, binding = 0, std140) uniform Globals
+{
+    layout(row_major) mat4 WorldViewProj;
+    vec4 Tint;
+    float VSIndices[4];
+    float PSIndices[4];
+    float lantern_ShaderIndex;
+} globals;
+
+layout(set = 0, binding = 2) uniform sampler2D DetailSampler;
+
+layout(location = 0) in vec2 v_TEXCOORD0;
+layout(location = 0) out vec4 o_COLOR0;
+
+void main()
+{
+    o_COLOR0 = texture(DetailSampler, v_TEXCOORD0 * vec2(4.0)) * globals.Tint;
+}
+

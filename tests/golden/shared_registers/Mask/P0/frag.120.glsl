@@ -1,0 +1,16 @@
+#version 120
+#ifdef GL_ARB_shading_language_420pack
+#extension GL_ARB_shading_language_420pack : require
+#endif
+
+uniform vec4 Globals[5];
+uniform sampler2D SceneSampler;
+uniform sampler2D MaskSampler;
+
+varying vec2 v_TEXCOORD0;
+
+void main()
+{
+    gl_FragData[0] = (texture2D(SceneSampler, v_TEXCOORD0) * texture2D(MaskSampler, v_TEXCOORD0).x) * Globals[0].x;
+}
+

@@ -1,0 +1,22 @@
+#version 300 es
+precision mediump float;
+precision highp int;
+
+layout(std140) uniform Globals
+{
+    highp float Strength;
+    highp float Fade;
+    layout(row_major) highp mat4 MatrixTransform;
+} globals;
+
+uniform highp sampler2D SceneSampler;
+uniform highp sampler2D MaskSampler;
+
+in highp vec2 v_TEXCOORD0;
+layout(location = 0) out highp vec4 o_COLOR0;
+
+void main()
+{
+    o_COLOR0 = (texture(SceneSampler, v_TEXCOORD0) * texture(MaskSampler, v_TEXCOORD0).x) * globals.Strength;
+}
+

@@ -1,0 +1,20 @@
+#version 450
+
+layout(set = 0, binding = 0, std140) uniform Globals
+{
+    float Strength;
+    float Fade;
+    layout(row_major) mat4 MatrixTransform;
+} globals;
+
+layout(set = 0, binding = 1) uniform sampler2D SceneSampler;
+layout(set = 0, binding = 2) uniform sampler2D MaskSampler;
+
+layout(location = 0) in vec2 v_TEXCOORD0;
+layout(location = 0) out vec4 o_COLOR0;
+
+void main()
+{
+    o_COLOR0 = (texture(SceneSampler, v_TEXCOORD0) * texture(MaskSampler, v_TEXCOORD0).x) * globals.Strength;
+}
+

@@ -1,0 +1,22 @@
+#version 330
+#ifdef GL_ARB_shading_language_420pack
+#extension GL_ARB_shading_language_420pack : require
+#endif
+
+layout(binding = 0, std140) uniform Globals
+{
+    float Strength;
+    float Fade;
+    layout(row_major) mat4 MatrixTransform;
+} globals;
+
+layout(binding = 1) uniform sampler2D OverlaySampler;
+
+in vec2 v_TEXCOORD0;
+layout(location = 0) out vec4 o_COLOR0;
+
+void main()
+{
+    o_COLOR0 = texture(OverlaySampler, v_TEXCOORD0) * globals.Fade;
+}
+

@@ -1,0 +1,21 @@
+#version 450
+
+layout(set = 0, binding = 0, std140) uniform Globals
+{
+    vec4 Tint;
+    layout(row_major) mat4 MatrixTransform;
+} globals;
+
+layout(location = 3) in vec4 a_COLOR0;
+layout(location = 8) in vec2 a_TEXCOORD0;
+layout(location = 0) in vec4 a_POSITION0;
+layout(location = 10) out vec4 v_COLOR0;
+layout(location = 0) out vec2 v_TEXCOORD0;
+
+void main()
+{
+    gl_Position = globals.MatrixTransform * a_POSITION0;
+    v_COLOR0 = a_COLOR0;
+    v_TEXCOORD0 = a_TEXCOORD0;
+}
+

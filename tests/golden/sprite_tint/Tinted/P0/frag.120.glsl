@@ -1,0 +1,16 @@
+#version 120
+#ifdef GL_ARB_shading_language_420pack
+#extension GL_ARB_shading_language_420pack : require
+#endif
+
+uniform vec4 Globals[5];
+uniform sampler2D TextureSampler;
+
+varying vec4 v_COLOR0;
+varying vec2 v_TEXCOORD0;
+
+void main()
+{
+    gl_FragData[0] = (texture2D(TextureSampler, v_TEXCOORD0) * v_COLOR0) * Globals[0];
+}
+

@@ -1,0 +1,19 @@
+#version 450
+
+layout(set = 0, binding = 0, std140) uniform Globals
+{
+    vec4 Tint;
+    layout(row_major) mat4 MatrixTransform;
+} globals;
+
+layout(set = 0, binding = 1) uniform sampler2D TextureSampler;
+
+layout(location = 10) in vec4 v_COLOR0;
+layout(location = 0) in vec2 v_TEXCOORD0;
+layout(location = 0) out vec4 o_COLOR0;
+
+void main()
+{
+    o_COLOR0 = (texture(TextureSampler, v_TEXCOORD0) * v_COLOR0) * globals.Tint;
+}
+

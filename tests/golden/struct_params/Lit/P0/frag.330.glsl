@@ -1,0 +1,38 @@
+#version 330
+#ifdef GL_ARB_shading_language_420pack
+#extension GL_ARB_shading_language_420pack : require
+#endif
+
+struct Light
+{
+    vec3 Position;
+    float Radius;
+    vec4 Color;
+};
+
+const float _62[3] = float[](0.25, 0.5, 0.25);
+const vec3 _79[2] = vec3[](vec3(0.0), vec3(1.0, 0.0, 0.0));
+
+layout(binding = 0, std140) uniform Globals
+{
+    Light Lights[2];
+    Light Key;
+    float Ambient;
+    layout(row_major) mat4 MatrixTransform;
+} globals;
+
+layout(location = 0) out vec4 o_COLOR0;
+
+void main()
+{
+    vec4 _167;
+    _167 = (globals.Key.Color * globals.Key.Radius) + vec4(globals.Ambient);
+    for (int _166 = 0; _166 < 2; )
+    {
+        _167 += ((globals.Lights[_166].Color * _62[_166 + 1]) * (globals.Lights[_166].Radius + _79[_166].x));
+        _166++;
+        continue;
+    }
+    o_COLOR0 = _167;
+}
+

@@ -1,0 +1,24 @@
+#version 120
+#ifdef GL_ARB_shading_language_420pack
+#extension GL_ARB_shading_language_420pack : require
+#endif
+
+struct Light
+{
+    vec3 Position;
+    float Radius;
+    vec4 Color;
+};
+
+uniform vec4 Globals[11];
+attribute vec2 a_TEXCOORD0;
+attribute vec4 a_POSITION0;
+varying vec2 v_TEXCOORD0;
+
+void main()
+{
+    gl_Position = a_POSITION0 * mat4(Globals[7], Globals[8], Globals[9], Globals[10]);
+    v_TEXCOORD0 = a_TEXCOORD0;
+    gl_Position.z = 2.0 * gl_Position.z - gl_Position.w;
+}
+

@@ -1,0 +1,12 @@
+#version 100
+precision mediump float;
+precision highp int;
+
+uniform highp vec4 Globals[21];
+varying highp vec3 v_TEXCOORD0;
+
+void main()
+{
+    gl_FragData[0] = vec4(clamp(v_TEXCOORD0, vec3(0.0), vec3(1.0)), 1.0) * Globals[20];
+}
+

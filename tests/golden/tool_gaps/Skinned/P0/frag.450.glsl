@@ -1,0 +1,17 @@
+#version 450
+
+layout(set = 0, binding = 0, std140) uniform Globals
+{
+    layout(row_major) mat4 View;
+    layout(row_major) mat4 Bones[4];
+    vec4 LightColor;
+} globals;
+
+layout(location = 0) in vec3 v_TEXCOORD0;
+layout(location = 0) out vec4 o_COLOR0;
+
+void main()
+{
+    o_COLOR0 = vec4(clamp(v_TEXCOORD0, vec3(0.0), vec3(1.0)), 1.0) * globals.LightColor;
+}
+

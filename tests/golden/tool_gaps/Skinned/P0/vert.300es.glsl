@@ -1,0 +1,23 @@
+#version 300 es
+
+layout(std140) uniform Globals
+{
+    layout(row_major) mat4 View;
+    layout(row_major) mat4 Bones[4];
+    vec4 LightColor;
+} globals;
+
+layout(location = 0) in vec4 a_POSITION0;
+layout(location = 5) in vec4 a_BLENDINDICES0;
+out vec3 v_TEXCOORD0;
+
+highp mat4 spvWorkaroundRowMajor(highp mat4 wrap) { return wrap; }
+mediump mat4 spvWorkaroundRowMajorMP(mediump mat4 wrap) { return wrap; }
+
+void main()
+{
+    gl_Position = spvWorkaroundRowMajor(globals.Bones[int(a_BLENDINDICES0.x)]) * a_POSITION0;
+    v_TEXCOORD0 = (vec3(globals.View[3].x, globals.View[3].y, globals.View[3].z) - ((-vec3(globals.View[3].x, globals.View[3].y, globals.View[3].z)) * 0.5)) + vec3(globals.View[0].z, globals.View[1].z, globals.View[2].z);
+    gl_Position.z = 2.0 * gl_Position.z - gl_Position.w;
+}
+

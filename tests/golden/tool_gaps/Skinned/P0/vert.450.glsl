@@ -1,0 +1,19 @@
+#version 450
+
+layout(set = 0, binding = 0, std140) uniform Globals
+{
+    layout(row_major) mat4 View;
+    layout(row_major) mat4 Bones[4];
+    vec4 LightColor;
+} globals;
+
+layout(location = 0) in vec4 a_POSITION0;
+layout(location = 5) in vec4 a_BLENDINDICES0;
+layout(location = 0) out vec3 v_TEXCOORD0;
+
+void main()
+{
+    gl_Position = globals.Bones[int(a_BLENDINDICES0.x)] * a_POSITION0;
+    v_TEXCOORD0 = (vec3(globals.View[3].x, globals.View[3].y, globals.View[3].z) - ((-vec3(globals.View[3].x, globals.View[3].y, globals.View[3].z)) * 0.5)) + vec3(globals.View[0].z, globals.View[1].z, globals.View[2].z);
+}
+

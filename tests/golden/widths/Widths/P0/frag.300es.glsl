@@ -1,0 +1,12 @@
+#version 300 es
+precision mediump float;
+precision highp int;
+
+in highp vec2 v_TEXCOORD0;
+layout(location = 0) out highp vec4 o_COLOR0;
+
+void main()
+{
+    o_COLOR0 = vec4(v_TEXCOORD0, 0.0, 1.0);
+}
+

@@ -1,0 +1,12 @@
+#version 100
+
+attribute vec4 a_POSITION0;
+varying vec2 v_TEXCOORD0;
+
+void main()
+{
+    gl_Position = a_POSITION0;
+    v_TEXCOORD0 = vec2(0.25, 0.75);
+    gl_Position.z = 2.0 * gl_Position.z - gl_Position.w;
+}
+

@@ -1,0 +1,19 @@
+#version 330
+#ifdef GL_ARB_shading_language_420pack
+#extension GL_ARB_shading_language_420pack : require
+#endif
+
+layout(binding = 0, std140) uniform Globals
+{
+    vec4 Glow;
+    layout(row_major) mat4 MatrixTransform;
+} globals;
+
+in vec4 v_COLOR0;
+layout(location = 0) out vec4 o_COLOR0;
+
+void main()
+{
+    o_COLOR0 = v_COLOR0 * globals.Glow;
+}
+

@@ -1,0 +1,16 @@
+#version 450
+
+layout(set = 0, binding = 0, std140) uniform Globals
+{
+    vec4 Glow;
+    layout(row_major) mat4 MatrixTransform;
+} globals;
+
+layout(location = 10) in vec4 v_COLOR0;
+layout(location = 0) out vec4 o_COLOR0;
+
+void main()
+{
+    o_COLOR0 = v_COLOR0 * globals.Glow;
+}
+

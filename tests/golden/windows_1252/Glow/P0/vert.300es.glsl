@@ -1,0 +1,22 @@
+#version 300 es
+
+layout(std140) uniform Globals
+{
+    vec4 Glow;
+    layout(row_major) mat4 MatrixTransform;
+} globals;
+
+layout(location = 3) in vec4 a_COLOR0;
+layout(location = 0) in vec4 a_POSITION0;
+out vec4 v_COLOR0;
+
+highp mat4 spvWorkaroundRowMajor(highp mat4 wrap) { return wrap; }
+mediump mat4 spvWorkaroundRowMajorMP(mediump mat4 wrap) { return wrap; }
+
+void main()
+{
+    gl_Position = spvWorkaroundRowMajor(globals.MatrixTransform) * a_POSITION0;
+    v_COLOR0 = clamp(a_COLOR0, vec4(0.0), vec4(1.0));
+    gl_Position.z = 2.0 * gl_Position.z - gl_Position.w;
+}
+
