@@ -61,7 +61,10 @@ printf '%s' '{tool}' > "$d/tool"
 printf '%s' "$PWD" > "$d/cwd"
 printf '%s\\0' "$@" > "$d/argv"
 if [ -n "$LANTERN_BENCH_SNAPSHOT" ]; then cp -a . "$d/files"; fi
-exec '{real}' "$@"
+'{real}' "$@"
+rc=$?
+printf '%s' "$rc" > "$d/rc"
+exit $rc
 """
 
 
@@ -90,6 +93,7 @@ class Invocation:
     args: list[str]
     cwd: Path  # the replay copy of the tool's working folder
     t: int
+    rc: int = 0  # its exit status in the recording (an optional dialect may fail)
 
 
 @dataclass
@@ -205,7 +209,9 @@ def record(b: Bench) -> tuple[list[Invocation], int]:
         if args in VERSION_ARGS:
             versions += 1  # version queries: cached, not part of a clean build
             continue
-        calls.append(Invocation(tool, args, d / "files", t))
+        rc_file = d / "rc"
+        rc = int(rc_file.read_text()) if rc_file.is_file() else 0
+        calls.append(Invocation(tool, args, d / "files", t, rc))
     return calls, versions
 
 
@@ -216,9 +222,10 @@ def replay(b: Bench, calls: list[Invocation]) -> tuple[float, dict[str, float]]:
         t0 = time.perf_counter()
         proc = subprocess.run([b.tools[c.tool], *c.args], cwd=c.cwd, capture_output=True)
         per_tool[c.tool] += time.perf_counter() - t0
-        if proc.returncode != 0:
+        if proc.returncode != c.rc:
             raise SystemExit(
-                f"bench_build: replay of {c.tool} {' '.join(c.args)} in {c.cwd} failed:\n"
+                f"bench_build: replay of {c.tool} {' '.join(c.args)} in {c.cwd} exited "
+                f"{proc.returncode}, not {c.rc} as recorded:\n"
                 + (proc.stdout + proc.stderr).decode(errors="replace")
             )
     return time.perf_counter() - t_all, per_tool
