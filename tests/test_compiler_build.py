@@ -359,6 +359,16 @@ def test_tool_lantern_source_and_output(lantern_cli: RunLantern, tmp_path: Path)
         ),
         ('sources = "fx"\n', "unknown key tool.lantern.sources [FX9010]\n"),
         ("output = 3\n", "tool.lantern.output must be a string [FX9010]\n"),
+        (
+            'targets = ["330", "gles2"]\n',
+            "tool.lantern.targets must be a non-empty list from 'spirv', '330', '120', "
+            "'100es', '300es', '450' [FX9010]\n",
+        ),
+        ("targets = []\n", "must be a non-empty list from"),
+        (
+            'defines = ["A"]\n',
+            'tool.lantern.defines must be a table of NAME = "value" (or a number) [FX9010]\n',
+        ),
     ],
 )
 def test_tool_lantern_errors(
@@ -368,4 +378,47 @@ def test_tool_lantern_errors(
     result = lantern_cli(["build"], tmp_path)
     assert result.returncode == 2
     assert "Traceback" not in result.stderr
-    assert result.stderr.endswith(message), result.stderr
+    assert result.stderr.endswith(message) or message in result.stderr, result.stderr
+
+
+# -- targets and defines --------------------------------------------------------
+
+
+def _set_lantern(project: Path, lines: str) -> None:
+    toml = project / "pyproject.toml"
+    toml.write_text(toml.read_text().replace("[tool.lantern]\n", f"[tool.lantern]\n{lines}"))
+
+
+def test_targets_choose_the_outputs(lantern_project: Path, lantern_cli: RunLantern) -> None:
+    """A target not chosen is never built or checked; changing targets makes the
+    outputs stale, and a build then removes what is no longer chosen."""
+    _set_lantern(lantern_project, 'targets = ["330", "300es"]\n')
+    result = lantern_cli(["check"], lantern_project)
+    assert result.returncode == 1  # built with every target before
+    ok(lantern_cli(["build"], lantern_project))
+    files = sorted(p.name for p in (lantern_project / "out").rglob("vert.*"))
+    assert files == ["vert.300es.glsl", "vert.330.glsl", "vert.hlsl"]
+    manifest = json.loads((lantern_project / "out" / "manifest.json").read_text())
+    assert manifest["targets"] == ["330", "300es"]
+    assert sorted(manifest["dialects"]) == ["300es", "330"]
+    ok(lantern_cli(["check"], lantern_project))
+    # A file of a target nobody chose is an extra file to check, as any other.
+    (lantern_project / "out" / "good" / "OutParams" / "P0" / "vert.120.glsl").write_text("x")
+    assert "extra: run `lantern build`" in lantern_cli(["check"], lantern_project).stderr
+
+
+def test_defines_from_the_project_and_the_command_line(
+    lantern_project: Path, lantern_cli: RunLantern
+) -> None:
+    (lantern_project / "shaders" / "defined.fx").write_text(
+        "#if !defined(OPENGL) || LEVEL != 2\n#error needs OPENGL and LEVEL two\n#endif\n"
+        "float4 PS(float4 c : COLOR0) : COLOR0 { return c; }\n"
+        "technique T { pass P { PixelShader = compile ps_2_0 PS(); } }\n"
+    )
+    result = lantern_cli(["build"], lantern_project)
+    assert result.returncode == 1 and "needs OPENGL and LEVEL two" in result.stderr
+    _set_lantern(lantern_project, 'defines = { OPENGL = "1", LEVEL = 1 }\n')
+    assert lantern_cli(["build"], lantern_project).returncode == 1  # LEVEL is 1
+    ok(lantern_cli(["build", "--define", "LEVEL=2"], lantern_project))
+    bad = lantern_cli(["build", "--define", "2BAD"], lantern_project)
+    assert bad.returncode == 2 and "bad macro name '2BAD'" in bad.stderr

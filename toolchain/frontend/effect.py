@@ -533,6 +533,10 @@ class _Builder:
             TechniqueModel(name, t.coord, passes, annotation_values(t.annotations))
         )
 
+    def bodies(self) -> list[ast.Function]:
+        """The functions with a body, in declaration order (their tokens: ``span``)."""
+        return [d for d in self.e.tree.decls if isinstance(d, ast.Function) and d.has_body]
+
     def mark_indexed(self) -> None:
         """Which vector and matrix parameters the code subscripts past their array
         dimensions (``semantics.block_member`` says why that matters)."""
@@ -544,9 +548,7 @@ class _Builder:
         if not by_name:
             return
         toks = self.e.pp.tokens
-        for d in self.e.tree.decls:
-            if not isinstance(d, ast.Function) or not d.has_body:
-                continue
+        for d in self.bodies():
             k, end = d.span
             while k < end:
                 u = by_name.get(toks[k].text)
@@ -583,9 +585,7 @@ class _Builder:
         if not common:
             return
         toks = self.e.pp.tokens
-        for d in self.e.tree.decls:
-            if not isinstance(d, ast.Function) or not d.has_body:
-                continue
+        for d in self.bodies():
             for k in range(d.span[0], d.span[1] - 1):
                 out_at = common.get(toks[k].text)
                 if out_at is None or toks[k + 1].text != "(" or toks[k - 1].text == ".":
@@ -723,9 +723,8 @@ class _Builder:
         """Every identifier in the functions the entry calls, directly or not (all
         overloads of a called name: the call graph is read from tokens)."""
         by_name: dict[str, list[ast.Function]] = {}
-        for d in self.e.tree.decls:
-            if isinstance(d, ast.Function) and d.has_body:
-                by_name.setdefault(d.name, []).append(d)
+        for d in self.bodies():
+            by_name.setdefault(d.name, []).append(d)
         toks = self.e.pp.tokens
         seen: set[str] = set()
         todo = [entry.name]
