@@ -51,7 +51,7 @@ def load_config(start: Path | None = None) -> Config:
             raise EnvironmentProblem(f"{pyproject}: [tool.lantern] must be a table", "FX9010")
         settings = section
     for key, value in settings.items():
-        if key in ("targets", "defines"):
+        if key in ("targets", "defines", "profile_rules"):
             continue
         if key not in ("source", "output", "scenes", "report"):
             raise EnvironmentProblem(f"{pyproject}: unknown key tool.lantern.{key}", "FX9010")
@@ -91,7 +91,13 @@ def _build_options(pyproject: Path, settings: dict[str, object]) -> BuildOptions
             f'{pyproject}: tool.lantern.defines must be a table of NAME = "value" (or a number)',
             "FX9010",
         )
+    rules = settings.get("profile_rules", "error")
+    if rules not in ("error", "warn", "off"):
+        raise EnvironmentProblem(
+            f'{pyproject}: tool.lantern.profile_rules must be "error", "warn" or "off"', "FX9010"
+        )
     return BuildOptions(
         tuple(t for t in TARGETS if t in targets),
         tuple(sorted((k, str(v)) for k, v in defines.items())),
+        str(rules),
     )

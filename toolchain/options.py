@@ -6,6 +6,10 @@
 never built or checked.  SPIR-V is always made, because every dialect is
 written from it; ``"spirv"`` only decides whether the ``.spv`` files are kept.
 
+``profile_rules`` (``"error"``, ``"warn"`` or ``"off"``) says what a shader
+that breaks a rule of its profile is; an effect's own ``#pragma lantern
+profile_rules(...)`` wins over it.
+
 ``defines`` (``[tool.lantern] defines = { NAME = "VALUE" }`` and
 ``--define NAME[=VALUE]``) are macros set before the effect's first line,
 as fxc's ``/D`` sets them.  A ``--define`` overrides the project's value.
@@ -26,6 +30,7 @@ TARGETS: tuple[str, ...] = (SPIRV, "330", "120", "100es", "300es", "450")
 class BuildOptions:
     targets: tuple[str, ...] = TARGETS
     defines: tuple[tuple[str, str], ...] = ()
+    profile_rules: str = "error"  # "error" | "warn" | "off": see translate.profile_rules
 
     @property
     def dialects(self) -> tuple[str, ...]:
@@ -38,12 +43,12 @@ class BuildOptions:
 
     def key(self) -> str:
         """What goes into each effect's input hash: other options, other outputs."""
-        return json.dumps([sorted(self.targets), sorted(self.defines)])
+        return json.dumps([sorted(self.targets), sorted(self.defines), self.profile_rules])
 
     def with_defines(self, extra: dict[str, str]) -> BuildOptions:
         merged = dict(self.defines)
         merged.update(extra)
-        return BuildOptions(self.targets, tuple(sorted(merged.items())))
+        return BuildOptions(self.targets, tuple(sorted(merged.items())), self.profile_rules)
 
 
 DEFAULT_OPTIONS = BuildOptions()

@@ -116,7 +116,9 @@ def _compile_effect(
     for t in effect.techniques:
         for p in t.passes:
             try:
-                units[(t.name, p.name)] = translate_pass(effect, t, p, __version__)
+                units[(t.name, p.name)] = translate_pass(
+                    effect, t, p, __version__, options.profile_rules
+                )
             except LanternError as exc:
                 errors.extend(exc.diagnostics)
     if errors:
@@ -128,7 +130,7 @@ def _compile_effect(
     def work(key: tuple[str, str]) -> PassOutput:
         t = techniques[key[0]]
         p = next(p for p in t.passes if p.name == key[1])
-        return compile_pass(effect, t, p, units[key], options.dialects)
+        return compile_pass(effect, t, p, units[key], options.dialects, options.profile_rules)
 
     with ThreadPoolExecutor(max_workers=max(1, len(keys))) as pool:
         results = list(pool.map(_capture(work), keys))

@@ -29,6 +29,7 @@ Schema (version 1)::
               "skipped_dialects": {dialect: why},    # only when a pass skips one
               "variant": {"of": pass, "select": {param: value}},   # shader-array variants
               "stages": {"vert"|"frag": {"builtin"?, "profile", "entry", "compile_args",
+                          "slots"?: {"arithmetic", "texture", "limit", "loops_known"},
                           "files": {"hlsl"|"spv"|dialect: {"path", "sha256"}}}}}]}]
         }
       }
@@ -188,6 +189,7 @@ def effect_entry(
                     "profile": st.profile,
                     "entry": st.entry.name,
                     "compile_args": [render_value(a) for a in st.args],
+                    **({"slots": out.slots[stage]} if stage in out.slots else {}),
                     "files": {k: {"path": v, "sha256": sha256(files[v])} for k, v in paths.items()},
                 }
             tpasses.append(

@@ -40,11 +40,14 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-from toolchain.compile import spirv, tools
+from toolchain.compile import slots, spirv, tools
 from toolchain.compile.dialects import DIALECTS
 from toolchain.compile.spirv import Reflection
 from toolchain.diagnostics import Coord, Diagnostic, LanternError
 from toolchain.frontend.effect import Effect, PassModel, TechniqueModel
+from toolchain.frontend.profiles import PROFILES
+from toolchain.translate.profile_rules import STAGE_WORD as RULE_STAGE_WORD
+from toolchain.translate.profile_rules import mode_of
 from toolchain.translate.unit import Unit
 
 if TYPE_CHECKING:
@@ -65,6 +68,7 @@ class PassOutput:
     glsl: dict[str, dict[str, str]]  # dialect -> stage -> source
     reflection: dict[str, Reflection] = field(default_factory=dict)
     skipped: dict[str, str] = field(default_factory=dict)  # optional dialect -> why not
+    slots: dict[str, dict[str, object]] = field(default_factory=dict)  # stage -> estimate
 
     def kinds(self, options: BuildOptions) -> list[str]:
         """The files each stage of this pass has: the unit, the SPIR-V if kept, the dialects."""
@@ -84,6 +88,7 @@ def compile_pass(
     p: PassModel,
     units: dict[str, Unit],
     dialects: tuple[str, ...] = tuple(DIALECTS),
+    profile_rules: str = "error",
 ) -> PassOutput:
     out = PassOutput({s: u.text for s, u in units.items()}, {}, {})
     with (
@@ -102,6 +107,7 @@ def compile_pass(
         for stage in units:
             out.spirv[stage] = spv[stage]
             out.reflection[stage] = spirv.reflect(spv[stage])
+        _instruction_slots(effect, t, p, out, profile_rules)
         _check_varyings(effect, t, p, out)
 
         def dialect_outputs(dialect: str) -> dict[str, str] | LanternError:
@@ -134,6 +140,37 @@ def compile_pass(
 # several render targets, integer %): a pass it cannot express skips it with a
 # warning and a manifest entry (``skipped_dialects``) instead of failing the effect.
 OPTIONAL_DIALECTS = ("100es",)
+
+
+def _instruction_slots(
+    effect: Effect, t: TechniqueModel, p: PassModel, out: PassOutput, profile_rules: str
+) -> None:
+    """The slot estimate of each stage (``compile.slots``), and rule FX8006."""
+    mode = mode_of(effect, profile_rules)
+    errors: list[Diagnostic] = []
+    for stage, data in out.spirv.items():
+        st = p.stages[stage]
+        limit = PROFILES[st.profile].slots
+        if limit is None or st.builtin is not None:
+            continue
+        found = slots.estimate(data)
+        out.slots[stage] = found.to_json(limit)
+        if mode == "off":
+            continue
+        for what, n, lim in found.over(limit):
+            kind = f"{what} " if what else ""
+            message = (
+                f"about {n} {kind}instruction slots (fxc's count is at least "
+                f"{int(n / (1 + slots.BAND))} by lantern's estimate); {st.profile} has {lim}; "
+                f"this pass compiles {RULE_STAGE_WORD[stage]} with {st.profile}"
+            )
+            severity = "error" if mode == "error" and found.certain else "warning"
+            if severity == "warning":
+                effect.warn(st.coord, message, "FX8006")
+            else:
+                errors.append(Diagnostic(st.coord, message, "FX8006"))
+    if errors:
+        raise LanternError(errors)
 
 
 def _stage_coord(p: PassModel, stage: str) -> Coord:

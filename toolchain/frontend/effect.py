@@ -13,7 +13,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from toolchain.diagnostics import Coord, Diagnostic, LanternError
-from toolchain.frontend import ast, builtins
+from toolchain.frontend import ast, builtins, profiles
 from toolchain.frontend.lexer import NUMBER, Token
 from toolchain.frontend.parser import (
     SAMPLER_TYPES,
@@ -26,33 +26,9 @@ from toolchain.frontend.parser import (
 from toolchain.frontend.preprocessor import Preprocessed, Preprocessor
 from toolchain.translate.semantics import components, matrix_shape
 
-# The *_4_0_level_9_* profiles of MonoGame's DirectX template are Shader Model 2
-# class (Direct3D feature levels 9.1 and 9.3); they compile as SM2 here, with the
-# SV_POSITION / SV_TARGET semantics they use.
-SUPPORTED_PROFILES = {
-    "vert": [
-        "vs_1_1",
-        "vs_2_0",
-        "vs_2_a",
-        "vs_2_x",
-        "vs_3_0",
-        "vs_4_0_level_9_1",
-        "vs_4_0_level_9_3",
-    ],
-    "frag": [
-        "ps_1_1",
-        "ps_1_2",
-        "ps_1_3",
-        "ps_1_4",
-        "ps_2_0",
-        "ps_2_a",
-        "ps_2_b",
-        "ps_2_x",
-        "ps_3_0",
-        "ps_4_0_level_9_1",
-        "ps_4_0_level_9_3",
-    ],
-}
+# The profiles accepted: the table of ``frontend.profiles``, which also says why
+# the feature-level-9 ones of MonoGame's DirectX template are SM2 class.
+SUPPORTED_PROFILES = {"vert": profiles.names("vert"), "frag": profiles.names("frag")}
 _PROFILE = re.compile(r"^(vs|ps|gs|hs|ds|cs)_(\d+)_(\w+)$", re.IGNORECASE)
 
 _SAMPLER_STATES = {
@@ -181,6 +157,27 @@ def load_effect(
 
 
 MAX_VARIANTS = 256
+
+
+def reached_functions(effect: Effect, entry: ast.Function) -> list[ast.Function]:
+    """The functions an entry calls, directly or not, itself first: all overloads of
+    a called name (the call graph is read from tokens, without types)."""
+    by_name: dict[str, list[ast.Function]] = {}
+    for d in effect.tree.decls:
+        if isinstance(d, ast.Function) and d.has_body:
+            by_name.setdefault(d.name, []).append(d)
+    toks = effect.pp.tokens
+    out: list[ast.Function] = []
+    todo, seen = [entry.name], set()
+    while todo:
+        name = todo.pop()
+        if name in seen:
+            continue
+        seen.add(name)
+        for fn in by_name.get(name, []):
+            out.append(fn)
+            todo.extend(t.text for t in toks[slice(*fn.span)] if t.text in by_name)
+    return out
 
 
 def _arguments(toks: list[Token], open_: int) -> list[list[Token]]:
@@ -720,26 +717,9 @@ class _Builder:
             pm.samplers.append(s.name)
 
     def names_reached(self, entry: ast.Function) -> set[str]:
-        """Every identifier in the functions the entry calls, directly or not (all
-        overloads of a called name: the call graph is read from tokens)."""
-        by_name: dict[str, list[ast.Function]] = {}
-        for d in self.bodies():
-            by_name.setdefault(d.name, []).append(d)
+        """Every identifier in the functions the entry reaches."""
         toks = self.e.pp.tokens
-        seen: set[str] = set()
-        todo = [entry.name]
-        names: set[str] = set()
-        while todo:
-            name = todo.pop()
-            if name in seen:
-                continue
-            seen.add(name)
-            for fn in by_name.get(name, []):
-                for tok in toks[fn.span[0] : fn.span[1]]:
-                    names.add(tok.text)
-                    if tok.text in by_name and tok.text not in seen:
-                        todo.append(tok.text)
-        return names
+        return {t.text for fn in reached_functions(self.e, entry) for t in toks[slice(*fn.span)]}
 
     def sprite_stage(self, ps: Stage, coord: Coord) -> Stage:
         """The built-in sprite vertex shader for a pass that sets only a PixelShader."""

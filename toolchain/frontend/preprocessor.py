@@ -36,6 +36,7 @@ from toolchain.frontend.lexer import (
 )
 from toolchain.frontend.source import SourceFile, read_source
 
+PROFILE_RULES = ("error", "warn", "off")  # how profile rule violations are reported
 MAX_INCLUDE_DEPTH = 64
 MAX_EXPANSIONS = 200_000  # bounds hostile macro bombs
 
@@ -54,6 +55,7 @@ class Preprocessed:
     files: list[SourceFile]  # the main file first, then includes in first-use order
     sources: dict[str, SourceFile] = field(default_factory=dict)  # by display name
     warnings: list[Diagnostic] = field(default_factory=list)
+    pragmas: dict[str, str] = field(default_factory=dict)  # #pragma lantern settings
 
 
 def _version_number(version: str) -> int:
@@ -70,6 +72,7 @@ class Preprocessor:
         self.stack: list[Path] = []
         self.expansions = 0
         self.warnings: list[Diagnostic] = []
+        self.pragmas: dict[str, str] = {}
         builtin = Coord("<built-in>", 0, 0)
         predefined = {"__LANTERN__": "1", "__LANTERN_VERSION__": str(_version_number(version))}
         predefined.update(defines or {})
@@ -87,7 +90,9 @@ class Preprocessor:
         else:
             end = Coord(self.files[0].display, 1, 1)
         out.append(Token(EOF, "", end))
-        return Preprocessed(out, self.files, {f.display: f for f in self.files}, self.warnings)
+        return Preprocessed(
+            out, self.files, {f.display: f for f in self.files}, self.warnings, self.pragmas
+        )
 
     def _name_of(self, path: Path) -> str:
         try:
@@ -213,10 +218,25 @@ class Preprocessor:
         elif name == "pragma":
             if args and args[0].text == "once":
                 self.once.add(src.path)
+            elif args and args[0].text == "lantern":
+                self._lantern_pragma(args, name_tok)
         elif name == "line" or name_tok.kind == NUMBER:
             pass
         else:
             raise LanternError.at(name_tok.coord, f"unknown directive #{name}", "FX1109")
+
+    def _lantern_pragma(self, args: list[Token], at: Token) -> None:
+        """``#pragma lantern profile_rules(error|warn|off)``: this effect's profile rules."""
+        words = [t.text for t in args[1:] if t.text not in ("(", ")")]
+        if len(words) == 2 and words[0] == "profile_rules" and words[1] in PROFILE_RULES:
+            self.pragmas["profile_rules"] = words[1]
+            return
+        raise LanternError.at(
+            at.coord,
+            "unknown #pragma lantern: expected profile_rules(error), profile_rules(warn) or "
+            "profile_rules(off)",
+            "FX1117",
+        )
 
     # -- #include ----------------------------------------------------------
     def _include(self, src: SourceFile, args: list[Token], at: Token, out: list[Token]) -> None:

@@ -39,6 +39,7 @@ from toolchain.frontend import ast, builtins
 from toolchain.frontend.effect import Effect, PassModel, TechniqueModel
 from toolchain.frontend.lexer import IDENT, Token
 from toolchain.translate import names
+from toolchain.translate import profile_rules as rules
 from toolchain.translate import wrapper as wrap
 from toolchain.translate.rewrite import rewrite
 from toolchain.translate.semantics import block_member, std140_shape, storage_type
@@ -64,15 +65,22 @@ def _environment() -> jinja2.Environment:
 
 
 def translate_pass(
-    effect: Effect, technique: TechniqueModel, pass_: PassModel, version: str
-) -> dict[str, Unit]:  # noqa: E501
-    """Both stage units of a pass; raises LanternError listing every interface problem."""
+    effect: Effect,
+    technique: TechniqueModel,
+    pass_: PassModel,
+    version: str,
+    profile_rules: str = "error",
+) -> dict[str, Unit]:
+    """Both stage units of a pass; raises LanternError listing every interface problem
+    and, as ``profile_rules`` (or the effect's pragma) says, every profile rule broken."""
     errors: list[Diagnostic] = []
     vs_stage, ps_stage = pass_.stages["vert"], pass_.stages["frag"]
     vs_sig = wrap.signature(effect, vs_stage, errors)
     ps_sig = wrap.signature(effect, ps_stage, errors)
     if errors:
         raise LanternError(errors)
+    mode = rules.mode_of(effect, profile_rules)
+    errors += rules.check_pass(effect, technique, pass_, {"vert": vs_sig, "frag": ps_sig}, mode)
     reads = {slot.semantic for slot in ps_sig.inputs}
     vs_wrap = wrap.vertex_wrapper(vs_sig, vs_stage.profile, errors, reads)
     ps_wrap = wrap.pixel_wrapper(ps_sig, vs_sig, errors)

@@ -18,6 +18,7 @@ from dataclasses import dataclass, field
 from toolchain.diagnostics import Coord, Diagnostic
 from toolchain.frontend import ast, builtins
 from toolchain.frontend.effect import Effect, Stage, render_value
+from toolchain.frontend.profiles import PROFILES
 from toolchain.translate.names import code_name
 from toolchain.translate.semantics import (
     D3D9_USAGES,
@@ -34,8 +35,6 @@ from toolchain.translate.semantics import (
     varying_locations,
     vertex_input_locations,
 )
-
-SM2_VERTEX_PROFILES = {"vs_1_1", "vs_2_0", "vs_2_a", "vs_2_x"}
 
 
 @dataclass
@@ -298,7 +297,7 @@ def vertex_wrapper(
         # D3D9 clamps colour interpolators of SM1/SM2 vertex shaders to [0, 1].
         value = (
             f"saturate({s.path})"
-            if s.semantic.startswith("COLOR") and profile in SM2_VERTEX_PROFILES
+            if s.semantic.startswith("COLOR") and _clamps_colours(profile)
             else s.path
         )
         body.append(f"{name} = {value};")
@@ -311,6 +310,13 @@ def vertex_wrapper(
             )
         )
     return Wrapper(params, body)
+
+
+def _clamps_colours(profile: str) -> bool:
+    """D3D9 runs SM1/SM2 vertex shaders with colour outputs clamped to [0, 1]; the
+    feature-level-9 profiles are Direct3D 11's, which does not."""
+    p = PROFILES[profile]
+    return p.model < 3 and p.like is None
 
 
 def pixel_wrapper(sig: Signature, vs: Signature, errors: list[Diagnostic]) -> Wrapper:
