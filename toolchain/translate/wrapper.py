@@ -277,8 +277,9 @@ def vertex_wrapper(
             body.append(f"lantern_Position = {s.path};")
             continue
         if s.semantic == POINT_SIZE:
-            # PSIZE is the point size (gl_PointSize, SPIR-V PointSize); it matters only
-            # when points are drawn, and Vulkan then reads it from this output.
+            # PSIZE is the point size (gl_PointSize, SPIR-V PointSize). It matters only
+            # when points are drawn: Vulkan (point-list topology) then reads the size
+            # from this output alone, desktop GL only with GL_PROGRAM_POINT_SIZE on.
             params.append(WrapperParam("out", "float", "lantern_PointSize", "PSIZE", None))
             body.append(f"lantern_PointSize = {s.path};")
             continue
