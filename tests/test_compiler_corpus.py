@@ -1039,3 +1039,49 @@ def test_profiles_mix(corpus: CorpusBuild) -> None:
         ("SM2x", "B"): ("vs_2_0", "ps_2_a"),
         ("Level9", "P0"): ("vs_4_0_level_9_1", "ps_4_0_level_9_3"),
     }
+
+
+@pytest.mark.parametrize("backend", BACKENDS)
+def test_real_world_renders(
+    request: pytest.FixtureRequest, corpus: CorpusBuild, backend: str
+) -> None:
+    """VPOS is the integer pixel position (it picks texel x of a 64-texel ramp), a
+    dynamic subscript inside the float3 Gains works on GLSL 120's flattened block,
+    the cbuffer members are ordinary parameters, POSITION1 arrives."""
+    from toolchain.engines.base import Texture
+
+    ramp = np.zeros((1, 64, 4), np.uint8)
+    ramp[0, :, 0] = np.arange(64) * 4
+    ramp[0, :, 1] = 255 - np.arange(64) * 4
+    ramp[0, :, 3] = 255
+    zero = _const([0.0, 0.0, 0.0, 0.0])
+    block = _uniforms(
+        corpus,
+        "real_world",
+        {
+            "WorldViewProj": np.eye(4),
+            "Gains": [0.1, 0.5, 0.9],
+            "Channel": 2.0,
+            "Center": [0.5, 0.5],
+        },
+    )
+    dialect = "120" if backend == "gl120" else "330"
+    draw = _draw(
+        corpus,
+        "real_world/Morph/P0",
+        dialect,
+        vertices={"POSITION0": QUAD, "POSITION1": QUAD, "NORMAL0": zero[:, :3], "TANGENT0": zero},
+        uniform_block=block,
+    )
+    draw.width, draw.height = 16, 4
+    sampler = corpus.entry("real_world")["samplers"][0]
+    draw.textures = [
+        Texture(
+            sampler["glsl_name"], sampler["binding"], ramp, min_filter="point", mag_filter="point"
+        )
+    ]
+    rgba = _engine(request, backend).render(draw).rgba.astype(int)
+    x = np.arange(16)
+    want = np.stack([x * 4 * 0.9, (255 - x * 4) * 0.9, np.zeros(16)], axis=1)
+    for row in rgba:
+        assert np.abs(row[:, :3] - np.round(want)).max() <= 1, row[:, :3]
