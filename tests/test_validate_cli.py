@@ -128,7 +128,7 @@ def test_crashing_vulkan_driver_is_isolated(tmp_path: Path) -> None:
                 "ICD": {"library_path": str(lib), "api_version": "1.3.0"},
             }
         )
-    )  # noqa: E501
+    )
     env = {"VK_DRIVER_FILES": str(icd), "VK_ICD_FILENAMES": str(icd)}
     proc, doc = validate(tmp_path / "r", "lamp-face", env=env)
     got = statuses(doc)
@@ -195,7 +195,7 @@ def test_report_renders_in_headless_chromium(tmp_path: Path) -> None:
     expected = sum(
         1 + 3 * len([c for c in doc["cases"] if c["scene"] == s])
         for s in {c["scene"] for c in doc["cases"]}
-    )  # noqa: E501
+    )
     assert images == expected and broken == 0
     shot = ROOT / "build" / "report-screenshot.png"
     shot.parent.mkdir(exist_ok=True)

@@ -67,7 +67,7 @@ def _lantern_argv(command: list[str]) -> list[str] | None:
 
 def _subcommands() -> set[str]:
     parser = make_parser()
-    actions = [a for a in parser._actions if a.choices and a.dest == "command"]  # noqa: SLF001
+    actions = [a for a in parser._actions if a.choices and a.dest == "command"]
     assert actions, "make_parser() has no subcommands"
     return set(actions[0].choices)
 

@@ -16,7 +16,7 @@ LANTERN = [sys.executable, "-m", "toolchain"]
 
 def run_lantern(
     *args: str, cwd: Path = ROOT, env: dict[str, str] | None = None, timeout: float = 300
-) -> subprocess.CompletedProcess[str]:  # noqa: E501
+) -> subprocess.CompletedProcess[str]:
     full_env = dict(os.environ)
     full_env.update(env or {})
     return subprocess.run(
@@ -32,7 +32,7 @@ def run_lantern(
 
 def validate(
     report: Path, *args: str, env: dict[str, str] | None = None
-) -> tuple[subprocess.CompletedProcess[str], dict[str, Any]]:  # noqa: E501
+) -> tuple[subprocess.CompletedProcess[str], dict[str, Any]]:
     proc = run_lantern("validate", "--report", str(report), *args, env=env)
     assert "Traceback" not in proc.stderr, proc.stderr
     data = (

@@ -219,7 +219,7 @@ def plan(
 
 def _fresh_files(
     entry: Any, path: Path, source: Path, output: Path, fingerprint: str, versions: dict[str, str]
-) -> dict[str, bytes] | None:  # noqa: E501
+) -> dict[str, bytes] | None:
     """The recorded outputs of an effect whose inputs are unchanged, or None if it must compile."""
     if not isinstance(entry, dict) or entry.get("source") != path.name:
         return None

@@ -222,7 +222,7 @@ def cross(
     b: npt.NDArray[np.uint8],
     band: npt.NDArray[np.bool_],
     tol: Tolerance = DEFAULT,
-) -> dict[str, Any]:  # noqa: E501
+) -> dict[str, Any]:
     """Backend against backend: how many pixels are bit-identical, and the largest difference."""
     d = np.abs(a.astype(np.int16) - b.astype(np.int16)).max(axis=-1)
     interior = ~band

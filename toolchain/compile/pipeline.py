@@ -185,7 +185,7 @@ def _tool(
     tool: str,
     args: list[str],
     cwd: Path,
-) -> tools.ToolResult:  # noqa: E501
+) -> tools.ToolResult:
     try:
         return tools.run(tool, args, cwd=cwd)
     except tools.ToolFailure as exc:
@@ -532,7 +532,7 @@ def _revalidate(
     dialect: str,
     sources: dict[str, str],
     work: Path,
-) -> None:  # noqa: E501
+) -> None:
     label, _, flags = DIALECTS[dialect]
     folder = work / f"check-{dialect}"
     folder.mkdir()

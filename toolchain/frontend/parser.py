@@ -50,7 +50,7 @@ _PARAM_MODS = {
 }
 _NUMERIC = re.compile(
     r"^(bool|int|uint|dword|half|float|double|min16float|min10float|min16int|min16uint)([1-4](x[1-4])?)?$"
-)  # noqa: E501
+)
 _OBJECT_TYPES = {
     "texture": "texture",
     "texture1d": "texture1D",

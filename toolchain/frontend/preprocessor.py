@@ -383,7 +383,7 @@ class Preprocessor:
 
     def _substitute(
         self, macro: Macro, actuals: list[list[Token]], at: Coord, hide: frozenset[str]
-    ) -> list[Token]:  # noqa: E501
+    ) -> list[Token]:
         params = list(macro.params or [])
         if macro.variadic:
             params.append("__VA_ARGS__")

@@ -37,8 +37,10 @@ the wrapper sets it to zero.
 from __future__ import annotations
 
 import re
+from typing import TYPE_CHECKING
 
-from toolchain.frontend import ast
+if TYPE_CHECKING:  # the manifest reads this module on the no-op check path: stay light
+    from toolchain.frontend import ast
 
 VERTEX_INPUT_LOCATIONS: dict[str, int] = {
     "POSITION0": 0,
@@ -132,7 +134,7 @@ def canonical(semantic: str) -> str:
         "SV_DEPTH": "DEPTH",
         "SV_ISFRONTFACE": "VFACE",
         "TEXCOORD_": "TEXCOORD",
-    }.get(base, base)  # noqa: E501
+    }.get(base, base)
     return f"{base}{int(index)}"
 
 

@@ -255,7 +255,7 @@ class _Binder:
                 self.fail(
                     f"{b.prefix}textures",
                     f"sampler {s['name']} reads texture {s['texture']}, which the scene does not set",
-                )  # noqa: E501
+                )
                 continue
             st = s["states"]
             common: dict[str, Any] = dict(

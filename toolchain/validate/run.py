@@ -103,7 +103,7 @@ def _triangles(job: list[RenderPass]) -> Any:
 
 def _judge_all(
     tasks: list[Any], refs: dict[str, Any], edges: dict[str, Any], tol: Tolerance
-) -> dict[tuple[str, str], Any]:  # noqa: E501
+) -> dict[tuple[str, str], Any]:
     """Judge every rendered case, in forked workers (FLIP and PNG encoding dominate)."""
     import multiprocessing as mp
     import os
@@ -217,7 +217,7 @@ def run_validate(args: argparse.Namespace, config: Config) -> int:
             first = job[0]
             alone = ref_engine.render_passes(
                 [RenderPass("frame", first.width, first.height, first.clear_color, first.draws)]
-            )  # noqa: E501
+            )
             edges[name] = alone.primitive
     runs = {b: executor.collect(b, *children[b]) for b in backends}
     for b, r in runs.items():
