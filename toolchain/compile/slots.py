@@ -206,19 +206,13 @@ class _Counter:
         if op == OP_FUNCTION_CALL:
             # Arguments are passed in temporaries: a call is known by the values in them.
             args = tuple(self.stored.get(a, -a) for a in w[i + 4 : i + n])
-            key_call = (op, w[i + 3], *args)
+            key: tuple[int, ...] = (op, w[i + 3], *args)
             for a in w[i + 4 : i + n]:  # the callee may write them
                 self.generation[a] = self.generation.get(a, 0) + 1
                 self.stored.pop(a, None)
-            first = self.seen.get(key_call)
-            if first is None:
-                self.seen[key_call] = result
-                return result, False
-            self.same[result] = first
-            return result, True
-        if op == OP_LOAD:
+        elif op == OP_LOAD:
             pointer = self.same.get(w[i + 3], w[i + 3])
-            key: tuple[int, ...] = (op, pointer, self.generation.get(pointer, 0))
+            key = (op, pointer, self.generation.get(pointer, 0))
         elif op == OP_EXT_INST and w[i + 4] in (13, 14):  # sin, cos: one sincos
             key = (op, 13, *operands[2:])
         else:
