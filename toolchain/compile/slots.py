@@ -44,7 +44,7 @@ for its profile): the largest estimate there is 1.38 times its limit
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 from toolchain.compile.spirv import _instructions, _words
 
@@ -76,7 +76,7 @@ _SCALAR_STD450 = {
 }  # trig, pow, exp, log, sqrt
 _CONSTANTS = {41, 42, 43, 44, 46}  # OpConstantTrue/False, OpConstant, Composite, Null
 OP_VARIABLE, OP_ACCESS_CHAIN = 59, 65
-STORAGE_UNIFORM, STORAGE_UNIFORM_CONSTANT = 2, 0
+STORAGE_UNIFORM = 2
 _SAMPLES = set(range(87, 98))  # OpImageSample* and OpImageFetch-like lookups
 # GLSL.std.450 instruction -> D3D9 slots (macro expansions)
 _STD450 = {
@@ -88,7 +88,7 @@ _STD450 = {
 }  # fmt: skip
 OP_EXT_INST = 12
 OP_FUNCTION, OP_FUNCTION_END, OP_FUNCTION_CALL = 54, 56, 57
-OP_LABEL, OP_BRANCH, OP_LOOP_MERGE, OP_PHI = 248, 249, 246, 245
+OP_LABEL, OP_LOOP_MERGE, OP_PHI = 248, 246, 245
 OP_CONSTANT, OP_LOAD, OP_STORE = 43, 61, 62
 OP_IADD, OP_ISUB, OP_FDIV = 128, 130, 136
 OP_VECTOR_TIMES_MATRIX, OP_MATRIX_TIMES_VECTOR, OP_MATRIX_TIMES_MATRIX = 144, 145, 146
@@ -108,7 +108,6 @@ class Estimate:
     arithmetic: int = 0
     texture: int = 0
     certain: bool = True  # every loop's trip count was known
-    loops: list[int] = field(default_factory=list)
 
     @property
     def total(self) -> int:
@@ -240,7 +239,6 @@ class _Counter:
                 if trips is None:
                     out.certain = False
                     trips = 1
-                out.loops.append(trips)
                 out.arithmetic += body.arithmetic * trips
                 out.texture += body.texture * trips
                 out.certain &= body.certain

@@ -24,6 +24,11 @@ What the unit changes relative to the effect, and why:
 * A wrapper entry point ``lantern_main`` flattens the stage interface (see
   ``wrapper``); the vertex stage writes only the varyings its pass's pixel
   shader reads.
+* The structs that parameters have as types come before the uniform block;
+  the code passes through ``rewrite`` (tool gaps) and ``names`` (spellings);
+  a pixel-shader-only pass gets the built-in sprite vertex function
+  (``frontend.builtins``); parameters the code subscripts dynamically are read
+  through a copy (``semantics.block_member``).
 """
 
 from __future__ import annotations
@@ -164,9 +169,8 @@ def _aliases(effect: Effect) -> list[dict[str, object]]:
     """``static const int n = (int)lantern_n;`` for each parameter ``block_member`` renames."""
     out: list[dict[str, object]] = []
     for u in effect.uniforms:
-        name = u.name
-        member = block_member(name, u.type, u.array, u.indexed)
-        if member != name:
+        member = block_member(u.name, u.type, u.array, u.indexed)
+        if member != u.name:
             v = u.decl
             dims = "".join(f"[{n}]" for n in u.array)
             # An array is copied element by element: SPIRV-Cross cannot load a whole
@@ -180,7 +184,7 @@ def _aliases(effect: Effect) -> list[dict[str, object]]:
                 {
                     "line": v.coord.line,
                     "file": _unit_name(effect, v.coord.file),
-                    "decl": f"static const {u.type} {name}{dims} = {value};",
+                    "decl": f"static const {u.type} {u.name}{dims} = {value};",
                 }
             )
     return out
