@@ -422,3 +422,48 @@ def test_defines_from_the_project_and_the_command_line(
     ok(lantern_cli(["build", "--define", "LEVEL=2"], lantern_project))
     bad = lantern_cli(["build", "--define", "2BAD"], lantern_project)
     assert bad.returncode == 2 and "bad macro name '2BAD'" in bad.stderr
+
+
+# -- nested content folders -------------------------------------------------------
+
+
+def test_effects_in_sub_folders(lantern_project: Path, lantern_cli: RunLantern) -> None:
+    """Content/Effects/Sprites/Tint.fx style trees: every sub-folder is searched, the
+    outputs mirror the tree, the manifest key is the relative path, and a broken
+    effect down there fails build and check alike.  Hidden folders and the
+    ``exclude`` globs are not searched."""
+    shaders = lantern_project / "shaders"
+    (shaders / "Sprites" / "Menu").mkdir(parents=True)
+    shutil.copyfile(CORPUS / "sprite_tint.fx", shaders / "Sprites" / "Menu" / "Glow.fx")
+    (shaders / ".cache").mkdir()
+    (shaders / ".cache" / "junk.fx").write_text("not an effect")
+    (shaders / "Old").mkdir()
+    (shaders / "Old" / "broken.fx").write_text("float4 x")
+    _set_lantern(lantern_project, 'exclude = ["Old/*"]\n')
+    result = ok(lantern_cli(["build"], lantern_project))
+    assert summary(result).startswith("lantern: 2 effect(s), 1 compiled")
+    manifest = json.loads((lantern_project / "out" / "manifest.json").read_text())
+    assert sorted(manifest["effects"]) == ["Sprites/Menu/Glow", "good"]
+    assert manifest["effects"]["Sprites/Menu/Glow"]["source"] == "Sprites/Menu/Glow.fx"
+    assert (lantern_project / "out" / "Sprites" / "Menu" / "Glow" / "Tinted" / "P0").is_dir()
+    ok(lantern_cli(["check"], lantern_project))
+    (shaders / "Sprites" / "Menu" / "Glow.fx").write_text("float4 x")
+    result = lantern_cli(["check"], lantern_project)
+    assert result.returncode == 1
+    assert "shaders/Sprites/Menu/Glow.fx:1:9: error: expected ';'" in result.stderr
+
+
+def test_effect_paths_differing_in_case(lantern_project: Path, lantern_cli: RunLantern) -> None:
+    shaders = lantern_project / "shaders"
+    (shaders / "Sprites").mkdir()
+    (shaders / "sprites").mkdir()
+    shutil.copyfile(CORPUS / "windows_1252.fx", shaders / "Sprites" / "Glow.fx")
+    shutil.copyfile(CORPUS / "windows_1252.fx", shaders / "sprites" / "Glow.fx")
+    before = tree(lantern_project / "out")
+    result = lantern_cli(["build"], lantern_project)
+    assert result.returncode == 1
+    assert result.stderr.splitlines()[0] == (
+        "shaders/Sprites/Glow.fx:1:1: error: effect paths that differ only in case: this one "
+        "and shaders/sprites/Glow.fx [FX3009]"
+    )
+    assert tree(lantern_project / "out") == before

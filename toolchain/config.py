@@ -51,7 +51,7 @@ def load_config(start: Path | None = None) -> Config:
             raise EnvironmentProblem(f"{pyproject}: [tool.lantern] must be a table", "FX9010")
         settings = section
     for key, value in settings.items():
-        if key in ("targets", "defines", "profile_rules"):
+        if key in ("targets", "defines", "profile_rules", "exclude"):
             continue
         if key not in ("source", "output", "scenes", "report"):
             raise EnvironmentProblem(f"{pyproject}: unknown key tool.lantern.{key}", "FX9010")
@@ -96,8 +96,14 @@ def _build_options(pyproject: Path, settings: dict[str, object]) -> BuildOptions
         raise EnvironmentProblem(
             f'{pyproject}: tool.lantern.profile_rules must be "error", "warn" or "off"', "FX9010"
         )
+    exclude = settings.get("exclude", [])
+    if not isinstance(exclude, list) or not all(isinstance(g, str) for g in exclude):
+        raise EnvironmentProblem(
+            f"{pyproject}: tool.lantern.exclude must be a list of glob strings", "FX9010"
+        )
     return BuildOptions(
         tuple(t for t in TARGETS if t in targets),
         tuple(sorted((k, str(v)) for k, v in defines.items())),
         str(rules),
+        tuple(exclude),
     )

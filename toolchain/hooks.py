@@ -102,7 +102,7 @@ def fx_check(args: argparse.Namespace, config: Config, emit: Emit) -> int:
     if not changed:
         emit(plan.warnings)
         if args.format != "json":
-            n = len(builder.effect_files(config.source))
+            n = len(builder.effect_files(config.source, config.build.exclude))
             _say(f"fx-check: {n} effect(s), {len(plan.compiled)} compiled, {out}/ up to date")
         return 0
     diags = []

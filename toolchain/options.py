@@ -31,6 +31,7 @@ class BuildOptions:
     targets: tuple[str, ...] = TARGETS
     defines: tuple[tuple[str, str], ...] = ()
     profile_rules: str = "error"  # "error" | "warn" | "off": see translate.profile_rules
+    exclude: tuple[str, ...] = ()  # globs of source files that are not effects
 
     @property
     def dialects(self) -> tuple[str, ...]:
@@ -48,7 +49,9 @@ class BuildOptions:
     def with_defines(self, extra: dict[str, str]) -> BuildOptions:
         merged = dict(self.defines)
         merged.update(extra)
-        return BuildOptions(self.targets, tuple(sorted(merged.items())), self.profile_rules)
+        return BuildOptions(
+            self.targets, tuple(sorted(merged.items())), self.profile_rules, self.exclude
+        )
 
 
 DEFAULT_OPTIONS = BuildOptions()

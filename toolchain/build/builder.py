@@ -1,6 +1,8 @@
 """``lantern build`` and ``lantern check``.
 
-The plan: every ``*.fx`` in the source folder (any case of the suffix).  An
+The plan: every ``*.fx`` in the source folder and its sub-folders (any case
+of the suffix; ``effect_files``), each named by its path under the source
+folder (``effect_name``).  An
 effect whose input hash — the toolchain's own code, the tool versions, and
 the effect and every file it includes — matches the manifest is fresh and
 costs no compiler process; the others compile, in parallel.  ``check``
@@ -13,6 +15,7 @@ nothing.  A lock file serialises concurrent builds of one output folder.
 from __future__ import annotations
 
 import fcntl
+import fnmatch
 import hashlib
 import json
 import os
@@ -57,10 +60,26 @@ class Difference:
         return bool(self.stale or self.missing or self.extra)
 
 
-def effect_files(source: Path) -> list[Path]:
+def effect_files(source: Path, exclude: tuple[str, ...] = ()) -> list[Path]:
+    """Every ``*.fx`` (any case) in the source folder and its sub-folders, but those
+    in hidden folders and those an ``exclude`` glob (on the path relative to the
+    source folder, '/'-separated) matches."""
     if not source.is_dir():
         return []
-    return sorted(p for p in source.iterdir() if p.is_file() and p.suffix.lower() == ".fx")
+    out = []
+    for p in sorted(source.rglob("*")):
+        rel = p.relative_to(source).as_posix()
+        if p.suffix.lower() != ".fx" or any(part.startswith(".") for part in rel.split("/")):
+            continue
+        if p.is_file() and not any(fnmatch.fnmatchcase(rel, g) for g in exclude):
+            out.append(p)
+    return out
+
+
+def effect_name(source: Path, path: Path) -> str:
+    """An effect's name, its manifest key and its output folder: the path under the
+    source folder without the suffix (``Sprites/Tint`` for ``Sprites/Tint.fx``)."""
+    return path.relative_to(source).with_suffix("").as_posix()
 
 
 def _fingerprint() -> str:
@@ -99,6 +118,7 @@ def _read_manifest(output: Path) -> dict[str, Any]:
 
 def _compile_effect(
     path: Path,
+    name: str,
     source: Path,
     fingerprint: str,
     versions: dict[str, str],
@@ -108,7 +128,7 @@ def _compile_effect(
     from toolchain.frontend.effect import load_effect
     from toolchain.translate.unit import translate_pass
 
-    effect = load_effect(path, source, __version__, dict(options.defines))
+    effect = load_effect(path, source, __version__, dict(options.defines), name)
     names = [f.name for f in effect.pp.files]
     digest = input_hash(source, names, fingerprint, versions) or ""
     units: dict[tuple[str, str], dict[str, Unit]] = {}
@@ -170,13 +190,22 @@ def plan(
     """What the output folder should contain.  Compiles only effects whose hash changed."""
     jobs = jobs or os.cpu_count() or 1
     result = Plan()
-    paths = effect_files(source)
-    stems = [p.stem for p in paths]
+    paths = effect_files(source, options.exclude)
+    names = {p: effect_name(source, p) for p in paths}
     for path in paths:
-        if stems.count(path.stem) > 1:
+        same = [p for p in paths if names[p] == names[path]]
+        folded = [p for p in paths if names[p].lower() == names[path].lower()]
+        if len(same) > 1:
             raise LanternError.at(
                 Coord(display_path(path), 1, 1),
-                f"two effects are named {path.stem}; their outputs would collide",
+                f"two effects are named {names[path]}; their outputs would collide",
+                "FX3009",
+            )
+        if len(folded) > 1:  # Windows and macOS file systems would make them one
+            others = ", ".join(display_path(p) for p in folded if p != path)
+            raise LanternError.at(
+                Coord(display_path(path), 1, 1),
+                f"effect paths that differ only in case: this one and {others}",
                 "FX3009",
             )
     if not paths:
@@ -188,26 +217,28 @@ def plan(
     entries: dict[str, Any] = {}
     todo: list[Path] = []
     for path in paths:
-        entry = old_effects.get(path.stem)
+        entry = old_effects.get(names[path])
         fresh = _fresh_files(entry, path, source, output, fingerprint, versions)
         if fresh is None:
             todo.append(path)
         else:
-            entries[path.stem] = entry
+            entries[names[path]] = entry
             result.expected.update(fresh)
     tools.set_parallelism(jobs)
     # The biggest effects first, so the last one to finish is a small one.
     order = sorted(todo, key=lambda p: -p.stat().st_size)
     with ThreadPoolExecutor(max_workers=max(1, len(todo))) as pool:
-        compile_one = _capture(lambda p: _compile_effect(p, source, fingerprint, versions, options))
+        compile_one = _capture(
+            lambda p: _compile_effect(p, names[p], source, fingerprint, versions, options)
+        )
         done = dict(zip(order, pool.map(compile_one, order), strict=True))
     results = [done[p] for p in todo]
     for path, (res, error) in zip(todo, results, strict=True):
-        result.compiled.append(path.stem)
+        result.compiled.append(names[path])
         if error is not None:
             result.diagnostics.extend(error.diagnostics)
             continue
-        entries[path.stem], files = res
+        entries[names[path]], files = res
         result.expected.update(files)
     for entry in entries.values():
         result.warnings.extend(mf.warnings_of(entry, lambda n: display_path(source / n)))
@@ -221,7 +252,7 @@ def _fresh_files(
     entry: Any, path: Path, source: Path, output: Path, fingerprint: str, versions: dict[str, str]
 ) -> dict[str, bytes] | None:
     """The recorded outputs of an effect whose inputs are unchanged, or None if it must compile."""
-    if not isinstance(entry, dict) or entry.get("source") != path.name:
+    if not isinstance(entry, dict) or entry.get("source") != path.relative_to(source).as_posix():
         return None
     includes = entry.get("includes")
     if not isinstance(includes, list):
@@ -360,7 +391,7 @@ def build_one(
         tools.set_parallelism(jobs or os.cpu_count() or 1)
         try:
             entry, files = _compile_effect(
-                path, source, _fingerprint() + options.key(), versions, options
+                path, path.stem, source, _fingerprint() + options.key(), versions, options
             )
         except LanternError as exc:
             result.diagnostics.extend(exc.diagnostics)

@@ -139,12 +139,18 @@ class Effect:
 
 
 def load_effect(
-    path: Path, root: Path, version: str, defines: dict[str, str] | None = None
+    path: Path,
+    root: Path,
+    version: str,
+    defines: dict[str, str] | None = None,
+    name: str | None = None,
 ) -> Effect:
+    """The checked effect of ``path``; ``name`` (default: the file's stem) names its
+    outputs, ``Sprites/Tint`` for an effect in a sub-folder."""
     pp = Preprocessor(root, version, defines).run(path)
     display = pp.files[0].display
     tree = parse(pp.tokens, display)
-    effect = Effect(path.stem, path.resolve(), display, pp, tree)
+    effect = Effect(name or path.stem, path.resolve(), display, pp, tree)
     for f in pp.files:
         effect.warnings.extend(f.warnings)
     effect.warnings.extend(pp.warnings)
