@@ -467,3 +467,16 @@ def test_effect_paths_differing_in_case(lantern_project: Path, lantern_cli: RunL
         "and shaders/sprites/Glow.fx [FX3009]"
     )
     assert tree(lantern_project / "out") == before
+
+
+def test_hook_names_an_excluded_effect(lantern_project: Path, lantern_cli: RunLantern) -> None:
+    shaders = lantern_project / "shaders"
+    (shaders / "Old").mkdir()
+    shutil.copyfile(CORPUS / "sprite_tint.fx", shaders / "Old" / "tint.fx")
+    _set_lantern(lantern_project, 'exclude = ["Old/*"]\n')
+    result = ok(lantern_cli(["hook", "fx-check", "shaders/Old/tint.fx"], lantern_project))
+    assert result.stderr.splitlines()[0] == (
+        "shaders/Old/tint.fx:1:1: warning: not compiled: tool.lantern.exclude or a hidden "
+        "folder leaves it out of the build [FX0002]"
+    )
+    assert not (lantern_project / "out" / "Old").exists()

@@ -85,6 +85,26 @@ def _jobs(args: argparse.Namespace) -> int | None:
     return jobs
 
 
+def _not_compiled(paths: list[Path], config: Config) -> list[Diagnostic]:
+    """A ``.fx`` handed to the hook that the build does not compile (an ``exclude``
+    glob or a hidden folder) is named, never passed in silence."""
+    from toolchain.build import builder
+    from toolchain.frontend.source import display_path
+
+    source = config.source.resolve()
+    effects = {p.resolve() for p in builder.effect_files(config.source, config.build.exclude)}
+    return [
+        Diagnostic(
+            Coord(display_path(p), 1, 1),
+            "not compiled: tool.lantern.exclude or a hidden folder leaves it out of the build",
+            "FX0002",
+            "warning",
+        )
+        for p in paths
+        if p.suffix.lower() == ".fx" and _inside(p, source) and p.is_file() and p not in effects
+    ]
+
+
 def fx_check(args: argparse.Namespace, config: Config, emit: Emit) -> int:
     """Build what the files touch; 1 on shader errors or when files under the output changed."""
     files: list[str] = args.files
@@ -96,8 +116,9 @@ def fx_check(args: argparse.Namespace, config: Config, emit: Emit) -> int:
     from toolchain.frontend.source import display_path
 
     plan, changed = builder.build(config.source, config.output, jobs, config.build)
+    plan.warnings.extend(_not_compiled(relevant_files(files, config), config))
     if plan.diagnostics:
-        raise LanternError(plan.diagnostics)
+        raise LanternError(plan.diagnostics + plan.warnings)
     out = display_path(config.output)
     if not changed:
         emit(plan.warnings)
