@@ -480,3 +480,10 @@ def test_hook_names_an_excluded_effect(lantern_project: Path, lantern_cli: RunLa
         "folder leaves it out of the build [FX0002]"
     )
     assert not (lantern_project / "out" / "Old").exists()
+
+
+def test_help_is_plain_text(lantern_cli: RunLantern, tmp_path: Path) -> None:
+    for args in (["--help"], ["build", "--help"], ["check", "--help"]):
+        result = ok(lantern_cli(args, tmp_path))
+        assert "``" not in result.stdout and "hlsl/*.fx" not in result.stdout, result.stdout
+    assert "[tool.lantern]" in lantern_cli(["--help"], tmp_path).stdout

@@ -51,6 +51,12 @@ BAD_SCENES = [
      r"error: camera\.zoom: unknown key"),
     ("missing uniform value", GOOD.replace("lightBrightness = 1.1\n", ""),
      r"error: uniforms\.lightBrightness: has no value: set it in \[uniforms\]"),
+    ("unknown texture key", GOOD.replace("seed = 7 }", "seed = 7, filter = 1 }"),
+     r"bad\.toml:26:1: error: textures\.paperTexture\.filter: unknown key \(expected one of "
+     r"file, generator, seed, size\)"),
+    ("corrupt image", GOOD.replace('{ generator = "paper", size = 256, seed = 7 }',
+                                   '{ file = "corrupt.png" }'),
+     r"bad\.toml:26:1: error: textures\.paperTexture: cannot read image corrupt\.png"),
 ]  # fmt: skip
 
 
@@ -59,6 +65,7 @@ def test_bad_scene_file_is_a_clear_error(
     tmp_path: Path, what: str, text: str, pattern: str
 ) -> None:
     path = _scene(tmp_path, text)
+    (tmp_path / "corrupt.png").write_bytes(b"\x89PNG\r\n\x1a\n" + b"not really" * 20)
     proc = run_lantern("validate", "--scene-file", str(path), "--report", str(tmp_path / "r"))
     assert proc.returncode == 1, proc.stderr
     assert "Traceback" not in proc.stderr
@@ -248,3 +255,21 @@ def test_github_annotations_and_sarif_for_failing_cases(tmp_path: Path) -> None:
     doc = json.loads(sarif.read_text())
     assert doc["version"] == "2.1.0"
     assert {r["ruleId"] for r in doc["runs"][0]["results"]} == {"FX7002"}
+
+
+def test_scene_order_key_sorts_the_listing(tmp_path: Path) -> None:
+    """Scenes list by (order, file name): festival says order = 0 and comes first,
+    though its file name sorts after others."""
+    proc = run_lantern("scenes")
+    names = [line.split("\t")[0] for line in proc.stdout.splitlines()]
+    assert names[0] == "festival"
+    assert names[1:] == sorted(names[1:], key=lambda n: n)  # the rest: order 100, by file
+
+
+def test_missing_files_named_on_the_command_line_exit_2(tmp_path: Path) -> None:
+    """One rule: a file named on the command line that does not exist is a usage
+    problem (exit 2), for a scene file as for an effect."""
+    proc = run_lantern("validate", "--scene-file", str(tmp_path / "none.toml"))
+    assert proc.returncode == 2 and "none.toml: no such scene file [FX9011]" in proc.stderr
+    proc = run_lantern("compile", str(tmp_path / "none.fx"), "--out", str(tmp_path / "o"))
+    assert proc.returncode == 2 and "none.fx: no such file [FX9011]" in proc.stderr

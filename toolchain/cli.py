@@ -63,16 +63,23 @@ def _options(args: argparse.Namespace, base: BuildOptions) -> BuildOptions:
 
 
 def make_parser() -> argparse.ArgumentParser:
-    parser = _Parser(prog="lantern", description=__doc__.splitlines()[0] if __doc__ else None)
+    parser = _Parser(
+        prog="lantern",
+        description="Compile SM2/SM3 HLSL effects to SPIR-V and GLSL, and prove the "
+        "translation by rendering. Folders come from [tool.lantern] in the nearest "
+        "pyproject.toml (source: default hlsl/, output: default generated/).",
+    )
     parser.add_argument("--version", action="version", version=f"lantern {__version__}")
     sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
-    b = sub.add_parser("build", help="compile hlsl/*.fx into generated/")
+    b = sub.add_parser("build", help="compile the source folder's effects into the output folder")
     b.add_argument(
         "--jobs", "-j", type=int, default=None, help="parallel tool processes (default: cores)"
     )
     _defines(b)
     _common(b)
-    c = sub.add_parser("check", help="exit 1 if generated/ differs from what build would write")
+    c = sub.add_parser(
+        "check", help="exit 1 if the output folder differs from what build would write"
+    )
     c.add_argument("--jobs", "-j", type=int, default=None)
     _defines(c)
     _common(c)

@@ -70,6 +70,7 @@ from toolchain.diagnostics import Coord, Diagnostic, LanternError
 from toolchain.frontend.source import display_path
 
 MAX_SIZE = 4096
+_TEXTURE_KEYS = {"generator", "file", "size", "seed"}
 _OBJECT_KEYS = {"effect", "technique", "reference", "geometry", "transform", "uniforms", "textures"}
 _TOP_KEYS = {
     "name",
@@ -322,6 +323,13 @@ def _object(r: _Reader, data: dict[str, Any], prefix: str, base: Path) -> SceneO
         if not isinstance(value, dict):
             r.fail(fp, 'must be a table such as { generator = "paper" } or { file = "x.png" }')
             continue
+        unknown = sorted(set(value) - _TEXTURE_KEYS)
+        if unknown:
+            r.fail(
+                f"{fp}.{unknown[0]}",
+                f"unknown key (expected one of {', '.join(sorted(_TEXTURE_KEYS))})",
+            )
+            continue
         gen, file = value.get("generator"), value.get("file")
         if (gen is None) == (file is None):
             r.fail(fp, "needs exactly one of generator or file")
@@ -442,6 +450,7 @@ def load_scene(path: Path) -> Scene:
         camera=camera,
         objects=objects,
         bloom=bloom,
+        order=order,
     )
 
 

@@ -100,13 +100,18 @@ def _paper(size: int, seed: int) -> npt.NDArray[np.uint8]:
 
 
 def texture_image(src: TextureSource) -> npt.NDArray[np.uint8]:
+    """The texture's RGBA8 pixels; ValueError naming the problem for a file that is
+    not a readable image."""
     if src.generator == "paper":
         return _paper(src.size, src.seed)
-    from PIL import Image
+    from PIL import Image, UnidentifiedImageError
 
     assert src.file is not None
-    with Image.open(src.file) as im:
-        return np.asarray(im.convert("RGBA"), dtype=np.uint8).copy()
+    try:
+        with Image.open(src.file) as im:
+            return np.asarray(im.convert("RGBA"), dtype=np.uint8).copy()
+    except (UnidentifiedImageError, OSError, SyntaxError) as exc:  # PIL raises all three
+        raise ValueError(f"cannot read image {src.file.name}: {exc}") from None
 
 
 def _pack(block: bytearray, u: dict[str, Any], value: npt.NDArray[np.float64]) -> None:
@@ -270,8 +275,13 @@ class _Binder:
             )
             if isinstance(src, str):
                 textures.append(Texture(rgba=_PLACEHOLDER, render_target=src, **common))
-            else:
-                textures.append(Texture(rgba=texture_image(src), **common))
+                continue
+            try:
+                rgba = texture_image(src)
+            except ValueError as exc:
+                self.fail(f"{b.prefix}textures.{s['texture']}", str(exc))
+                continue
+            textures.append(Texture(rgba=rgba, **common))
         attributes = []
         for vi in p["vertex_inputs"]:
             stream = b.mesh.streams.get(vi["semantic"])

@@ -34,6 +34,11 @@ FULL_SCALE_LSB = 16.0
 
 def select_scenes(args: argparse.Namespace, config: Config) -> list[Scene]:
     paths = list(scene_files(config)) if not args.scene_file else []
+    # One rule for files named on the command line (as `lantern compile FILE`): a
+    # missing one is a usage problem, exit 2; what is wrong inside a file is exit 1.
+    for p in args.scene_file:
+        if not p.is_file():
+            raise EnvironmentProblem(f"{p}: no such scene file", "FX9011")
     paths += [p.resolve() for p in args.scene_file]
     scenes = load_scenes(paths)
     if args.scenes:
