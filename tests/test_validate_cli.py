@@ -273,3 +273,35 @@ def test_missing_files_named_on_the_command_line_exit_2(tmp_path: Path) -> None:
     assert proc.returncode == 2 and "none.toml: no such scene file [FX9011]" in proc.stderr
     proc = run_lantern("compile", str(tmp_path / "none.fx"), "--out", str(tmp_path / "o"))
     assert proc.returncode == 2 and "none.fx: no such file [FX9011]" in proc.stderr
+
+
+def test_ctrl_c_prints_no_traceback(tmp_path: Path) -> None:
+    """Ctrl-C goes to the whole process group: the forked children stay quiet and the
+    run ends with exit 130 and one line."""
+    import os
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "toolchain", "validate", "--report", str(tmp_path / "r")],
+        cwd=ROOT,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+        start_new_session=True,
+    )
+    children = Path(f"/proc/{proc.pid}/task/{proc.pid}/children")
+    deadline = time.monotonic() + 60
+    while time.monotonic() < deadline and proc.poll() is None:
+        if children.exists() and children.read_text().split():
+            break  # a forked backend child is rendering: interrupt now
+        time.sleep(0.02)
+    assert proc.poll() is None, "validate ended before a child was forked"
+    time.sleep(0.3)
+    os.killpg(proc.pid, signal.SIGINT)
+    _, err = proc.communicate(timeout=120)
+    assert "Traceback" not in err, err
+    assert proc.returncode == 130, err
+    assert err.rstrip().endswith("lantern: interrupted")

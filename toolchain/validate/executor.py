@@ -52,9 +52,16 @@ def make_engine(backend: str, options: dict[str, Any]) -> Any:
     raise ValueError(f"unknown backend {backend}")
 
 
+def ignore_interrupts() -> None:
+    """In a forked child: Ctrl-C reaches the whole process group, and the parent alone
+    answers it (``lantern: interrupted``, exit 130), so no child prints a traceback."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+
+
 def _child(
     backend: str, options: dict[str, Any], jobs: dict[str, list[RenderPass]], conn: Any
 ) -> None:
+    ignore_interrupts()
     try:
         engine = make_engine(backend, options)
         info = engine.open()

@@ -126,7 +126,9 @@ def _judge_all(
             results = [_judge_one(i) for i in range(len(tasks))]
         else:
             with ProcessPoolExecutor(
-                max_workers=workers, mp_context=mp.get_context("fork")
+                max_workers=workers,
+                mp_context=mp.get_context("fork"),
+                initializer=executor.ignore_interrupts,
             ) as pool:
                 results = list(pool.map(_judge_one, range(len(tasks))))
     finally:
