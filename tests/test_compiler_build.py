@@ -168,17 +168,18 @@ def test_new_and_removed_effects(lantern_project: Path, lantern_cli: RunLantern)
     shutil.copyfile(CORPUS / "const_uniform.fx", lantern_project / "shaders" / "scalar.fx")
     result = lantern_cli(["check"], lantern_project)
     assert result.returncode == 1
-    lines = result.stderr.splitlines()
-    assert "out/manifest.json:1:1: error: stale: run `lantern build` [FX0001]" in lines
-    assert "out/scalar/Const/P0/vert.spv:1:1: error: missing: run `lantern build` [FX0001]" in (
-        lines
-    )
+    # The effect is named, not each of its outputs or the manifest.
+    assert result.stderr.splitlines() == [
+        "shaders/scalar.fx:1:1: error: not built yet: run `lantern build` [FX0001]"
+    ]
     ok(lantern_cli(["build"], lantern_project))
     (lantern_project / "shaders" / "scalar.fx").unlink()
     result = lantern_cli(["check"], lantern_project)
     assert result.returncode == 1
-    lines = result.stderr.splitlines()
-    assert "out/scalar/Const/P0/vert.spv:1:1: error: extra: run `lantern build` [FX0001]" in (lines)
+    assert result.stderr.splitlines() == [
+        "shaders/scalar.fx:1:1: error: removed, but its outputs are still in out/scalar/: "
+        "run `lantern build` [FX0001]"
+    ]
     ok(lantern_cli(["build"], lantern_project))
     assert sorted({p.split("/")[0] for p in tree(lantern_project / "out")}) == [
         "good",
@@ -198,10 +199,10 @@ def test_editing_an_include_makes_its_effect_stale(
     lighting.write_text(text.replace("saturate(dot(", "0.5 * saturate(dot("))
     result = lantern_cli(["check"], lantern_project)
     assert result.returncode == 1
-    stale = [line.split(":")[0] for line in result.stderr.splitlines()]
-    assert "out/manifest.json" in stale
-    assert "out/includes/Lit/P0/frag.330.glsl" in stale
-    assert all(p == "out/manifest.json" or p.startswith("out/includes/") for p in stale), stale
+    # The effect whose include changed is named, not its outputs or the manifest.
+    assert result.stderr.splitlines() == [
+        "shaders/includes.fx:1:1: error: changed since the last build: run `lantern build` [FX0001]"
+    ]
     result = ok(lantern_cli(["build"], lantern_project))
     assert summary(result).startswith("lantern: 3 effect(s), 1 compiled, out/ ")
     ok(lantern_cli(["check"], lantern_project))
@@ -447,6 +448,8 @@ def test_effects_in_sub_folders(lantern_project: Path, lantern_cli: RunLantern) 
     assert manifest["effects"]["Sprites/Menu/Glow"]["source"] == "Sprites/Menu/Glow.fx"
     assert (lantern_project / "out" / "Sprites" / "Menu" / "Glow" / "Tinted" / "P0").is_dir()
     ok(lantern_cli(["check"], lantern_project))
+    again = ok(lantern_cli(["build"], lantern_project))  # nested effects are fresh too
+    assert summary(again) == "lantern: 2 effect(s), 0 compiled, out/ up to date"
     (shaders / "Sprites" / "Menu" / "Glow.fx").write_text("float4 x")
     result = lantern_cli(["check"], lantern_project)
     assert result.returncode == 1

@@ -695,7 +695,10 @@ def test_fx_render_refuses_stale_outputs_and_fails_on_a_wrong_picture(direct: Pr
     _edit(direct.path / "hlsl" / "lamp.fx", *DIMMER)
     stale = direct.lantern("hook", "fx-render", "hlsl/lamp.fx")
     assert stale.returncode == 1
-    assert "generated/manifest.json:1:1: error: stale: run `lantern build`" in stale.stderr
+    assert stale.stderr == (
+        "hlsl/lamp.fx:1:1: error: changed since the last build: run `lantern build` "
+        "(or the fx-check hook) before rendering [FX0001]\n"
+    )
     assert not (direct.path / "build").exists()
     assert direct.lantern("hook", "fx-check", "hlsl/lamp.fx").returncode == 1
     wrong = direct.lantern("hook", "fx-render", "hlsl/lamp.fx", "--backends", "gl")

@@ -305,3 +305,27 @@ def test_ctrl_c_prints_no_traceback(tmp_path: Path) -> None:
     assert "Traceback" not in err, err
     assert proc.returncode == 130, err
     assert err.rstrip().endswith("lantern: interrupted")
+
+
+def test_validate_refuses_stale_outputs(tmp_path: Path) -> None:
+    """An effect edited after the last build: validate names it and renders nothing,
+    unless --generated says to render the files as they are."""
+    import shutil
+
+    project = tmp_path / "game"
+    shutil.copytree(ROOT / "hlsl", project / "hlsl")
+    shutil.copytree(ROOT / "generated", project / "generated")
+    (project / "pyproject.toml").write_text('[tool.lantern]\nsource = "hlsl"\n')
+    lamp = project / "hlsl" / "lamp.fx"
+    lamp.write_text(lamp.read_text() + "\n// edited after the build\n")
+    proc = run_lantern("validate", "lamp-face", "--backends", "gl", cwd=project)
+    assert proc.returncode == 1, proc.stderr
+    assert proc.stderr == (
+        "hlsl/lamp.fx:1:1: error: changed since the last build: run `lantern build` before "
+        "validating (or pass --generated DIR) [FX0001]\n"
+    )
+    assert not (project / "build").exists()
+    proc = run_lantern(
+        "validate", "lamp-face", "--backends", "gl", "--generated", "generated", cwd=project
+    )
+    assert proc.returncode == 0, proc.stderr

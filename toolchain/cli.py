@@ -195,16 +195,8 @@ def _build_or_check(
     if plan.diagnostics:
         raise LanternError(plan.diagnostics)
     out = display_path(output)
-    problems = [(f"{out}/{r}", "stale") for r in diff.stale]
-    problems += [(f"{out}/{r}", "missing") for r in diff.missing]
-    problems += [(f"{out}/{r}", "extra") for r in diff.extra]
-    from toolchain.diagnostics import Coord
-
-    diags = plan.warnings + [
-        Diagnostic(Coord(path, 1, 1), f"{kind}: run `lantern build`", "FX0001")
-        for path, kind in problems
-    ]
-    _emit(diags, args.format, args.sarif)
+    problems = builder.stale_diagnostics(plan, diff, source, output, "run `lantern build`")
+    _emit(plan.warnings + problems, args.format, args.sarif)
     if args.format != "json" and not problems:
         print(f"lantern: {out}/ is up to date", file=sys.stderr)
     return 1 if problems else 0

@@ -196,26 +196,14 @@ def fx_render(args: argparse.Namespace, config: Config, emit: Emit) -> int:
         return _nothing_to_do("fx-render", files, config, args.format, emit)
     _need_source(config)
     from toolchain.build import builder
-    from toolchain.frontend.source import display_path
     from toolchain.scenes.loader import load_scenes, scene_files
 
     plan, diff = builder.check(config.source, config.output, jobs, config.build)
     if plan.diagnostics:
         raise LanternError(plan.diagnostics)
-    out = display_path(config.output)
     if diff:
-        kinds = [("stale", diff.stale), ("missing", diff.missing), ("extra", diff.extra)]
-        emit(
-            [
-                Diagnostic(
-                    Coord(f"{out}/{rel}", 1, 1),
-                    f"{kind}: run `lantern build` (or the fx-check hook) before rendering",
-                    "FX0001",
-                )
-                for kind, rels in kinds
-                for rel in rels
-            ]
-        )
+        todo = "run `lantern build` (or the fx-check hook) before rendering"
+        emit(builder.stale_diagnostics(plan, diff, config.source, config.output, todo))
         return 1
     raw = plan.expected.get(builder.MANIFEST)
     manifest: dict[str, Any] = json.loads(raw) if raw else {}

@@ -48,6 +48,11 @@ class Plan:
     compiled: list[str] = field(default_factory=list)  # effects that needed compiling
     diagnostics: list[Diagnostic] = field(default_factory=list)
     warnings: list[Diagnostic] = field(default_factory=list)  # never fail a build
+    sources: dict[str, Path] = field(default_factory=dict)  # effect name -> its .fx
+    changed: list[str] = field(default_factory=list)  # compiled because its inputs changed
+    removed: dict[str, str] = field(default_factory=dict)  # old effect gone -> its old source
+    new: list[str] = field(default_factory=list)  # effects the old manifest does not have
+    had_manifest: bool = False  # the output folder had a readable manifest
 
 
 @dataclass
@@ -210,7 +215,9 @@ def plan(
             )
     if not paths:
         return result
-    old = _read_manifest(output).get("effects")
+    previous = _read_manifest(output)
+    result.had_manifest = bool(previous)
+    old = previous.get("effects")
     old_effects: dict[str, Any] = old if isinstance(old, dict) else {}
     versions = tools.versions()
     fingerprint = _fingerprint() + options.key()
@@ -218,12 +225,20 @@ def plan(
     todo: list[Path] = []
     for path in paths:
         entry = old_effects.get(names[path])
-        fresh = _fresh_files(entry, path, source, output, fingerprint, versions)
+        fresh, why = _fresh_files(entry, path, source, output, fingerprint, versions)
+        result.sources[names[path]] = path
         if fresh is None:
             todo.append(path)
+            if why == "source":
+                result.changed.append(names[path])
         else:
             entries[names[path]] = entry
             result.expected.update(fresh)
+    result.removed = {
+        n: str(old_effects[n].get("source", n)) if isinstance(old_effects[n], dict) else n
+        for n in sorted(set(old_effects) - set(names.values()))
+    }
+    result.new = [n for n in names.values() if n not in old_effects]
     tools.set_parallelism(jobs)
     # The biggest effects first, so the last one to finish is a small one.
     order = sorted(todo, key=lambda p: -p.stat().st_size)
@@ -250,28 +265,31 @@ def plan(
 
 def _fresh_files(
     entry: Any, path: Path, source: Path, output: Path, fingerprint: str, versions: dict[str, str]
-) -> dict[str, bytes] | None:
-    """The recorded outputs of an effect whose inputs are unchanged, or None if it must compile."""
-    if not isinstance(entry, dict) or entry.get("source") != path.relative_to(source).as_posix():
-        return None
+) -> tuple[dict[str, bytes] | None, str]:
+    """The recorded outputs of an effect whose inputs are unchanged, or None if it must
+    compile, with why: "source" (the effect, an include, the compiler or a tool
+    changed, or it was never built) or "outputs" (a recorded file gone or edited)."""
+    name = path.relative_to(source).as_posix()
+    if not isinstance(entry, dict) or entry.get("source") != name:
+        return None, "source"
     includes = entry.get("includes")
     if not isinstance(includes, list):
-        return None
-    if input_hash(source, [path.name, *includes], fingerprint, versions) != entry.get("input_hash"):
-        return None
+        return None, "source"
+    if input_hash(source, [name, *includes], fingerprint, versions) != entry.get("input_hash"):
+        return None, "source"
     files: dict[str, bytes] = {}
     for _, rel in _entry_files(entry):
         try:
             data = (output / rel).read_bytes()
         except OSError:
-            return None  # recorded but gone
+            return None, "outputs"  # recorded but gone
         files[rel] = data
     # The content must be what the manifest recorded, or it was edited by hand.
     for kind_rel in _entry_hashes(entry):
         rel, digest = kind_rel
         if mf.sha256(files[rel]) != digest:
-            return None
-    return files
+            return None, "outputs"
+    return files, ""
 
 
 def _entry_hashes(entry: dict[str, Any]) -> Iterator[tuple[str, str]]:
@@ -300,6 +318,38 @@ def existing_files(output: Path) -> dict[str, Path]:
         if f.is_file() and not hidden and f.suffix in OWNED_SUFFIXES:
             out[rel.as_posix()] = f
     return out
+
+
+def stale_diagnostics(
+    p: Plan, diff: Difference, source: Path, output: Path, todo: str
+) -> list[Diagnostic]:
+    """What ``check`` says is out of date, ``todo`` telling what to run: an effect whose
+    inputs changed (or that was never built) is named by its ``.fx``, a removed one
+    by the ``.fx`` it was built from; other files (edited by hand, deleted, left
+    over) one by one.  The manifest is named only when nothing else explains it."""
+    out = display_path(output)
+    if not p.had_manifest:  # nothing to tell changes by: the build redoes it all
+        kind = "missing" if MANIFEST in diff.missing else "stale"
+        return [Diagnostic(Coord(f"{out}/{MANIFEST}", 1, 1), f"{kind}: {todo}", "FX0001")]
+    diags: list[Diagnostic] = []
+    explained: list[str] = []
+    for name in p.changed:
+        what = "not built yet" if name in p.new else "changed since the last build"
+        at = Coord(display_path(p.sources[name]), 1, 1)
+        diags.append(Diagnostic(at, f"{what}: {todo}", "FX0001"))
+        explained.append(f"{name}/")
+    for name, rel in p.removed.items():
+        at = Coord(display_path(source / rel), 1, 1)
+        message = f"removed, but its outputs are still in {out}/{name}/: {todo}"
+        diags.append(Diagnostic(at, message, "FX0001"))
+        explained.append(f"{name}/")
+    kinds = [("stale", diff.stale), ("missing", diff.missing), ("extra", diff.extra)]
+    for kind, rels in kinds:
+        for rel in rels:
+            if any(rel.startswith(e) for e in explained) or (rel == MANIFEST and explained):
+                continue
+            diags.append(Diagnostic(Coord(f"{out}/{rel}", 1, 1), f"{kind}: {todo}", "FX0001"))
+    return diags
 
 
 def compare(p: Plan, output: Path) -> Difference:

@@ -176,6 +176,23 @@ def chain_gain(scene: Scene) -> float:
     return float(scene.bloom["bloom_intensity"] / (1.0 - scene.bloom["threshold"]))
 
 
+def _refuse_stale(config: Config) -> None:
+    """The project's generated files must be what the source builds today, or the
+    report would vouch for old outputs (``--generated DIR`` renders files as they are)."""
+    from toolchain.build import builder
+
+    if not config.source.is_dir():
+        return
+    plan, diff = builder.check(config.source, config.output, None, config.build)
+    if plan.diagnostics:
+        raise LanternError(plan.diagnostics)
+    if diff:
+        todo = "run `lantern build` before validating (or pass --generated DIR)"
+        raise LanternError(
+            builder.stale_diagnostics(plan, diff, config.source, config.output, todo)
+        )
+
+
 def run_validate(args: argparse.Namespace, config: Config) -> int:
     started = time.monotonic()
     backends = [b.strip() for b in args.backends.split(",") if b.strip()]
@@ -184,6 +201,8 @@ def run_validate(args: argparse.Namespace, config: Config) -> int:
             raise EnvironmentProblem(f"--backends: unknown backend {b!r} (gl, vk)", "FX9000")
     scenes = select_scenes(args, config)
     folder = (args.generated or config.output).resolve()
+    if not args.generated:
+        _refuse_stale(config)
     gen = load_generated(folder)
     if args.generated:
         odd = verify_hashes(gen)
