@@ -19,6 +19,11 @@
   language: python
   files: (?i)\.(fx|fxh|hlsl)$
   pass_filenames: true
+  # Runs on every commit, so a deleted or renamed effect or include (which
+  # pre-commit never passes) is seen too; with no shader file passed it only
+  # compares the manifest with the source folder, and starts no compiler.
+  always_run: true
+  stages: [pre-commit]
   # One build of the whole source folder per run: parallel batches would only
   # repeat it (and its diagnostics).
   require_serial: true
@@ -29,7 +34,8 @@
     gl, vk and reference backends, and fails when any differs from the reference.
   entry: lantern hook fx-render
   language: python
-  files: (?i)\.(fx|fxh|hlsl)$
+  # Scene files too: an edited scene re-renders.
+  files: (?i)\.(fx|fxh|hlsl|toml)$
   pass_filenames: true
   require_serial: true
   stages: [pre-push, manual]

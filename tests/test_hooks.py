@@ -456,14 +456,18 @@ def test_hook_manifest_declares_both_hooks() -> None:
         assert files.search(name), name
     for name in ("README.md", "hlsl/scenes/s.toml", "hlsl/a.fx.bak", "generated/manifest.json"):
         assert not files.search(name), name
+    render = re.compile(hooks["fx-render"]["files"])
+    for name in ("hlsl/a.fx", "hlsl/inc/c.fxh", "hlsl/scenes/s.toml"):  # scenes re-render
+        assert render.search(name), name
     for hook in hooks.values():
         assert hook["language"] == "python"
         assert hook["pass_filenames"] is True
         assert hook["require_serial"] is True
-        assert hook["files"] == hooks["fx-check"]["files"]
         assert hook["entry"].split()[:3] == ["lantern", "hook", hook["id"]]
     assert hooks["fx-render"]["stages"] == ["pre-push", "manual"]
-    assert "stages" not in hooks["fx-check"]  # runs at commit time (every stage)
+    # fx-check: at commit time only, and on every commit, so deletions are seen.
+    assert hooks["fx-check"]["stages"] == ["pre-commit"]
+    assert hooks["fx-check"]["always_run"] is True
 
 
 # -- direct runs -----------------------------------------------------------------------------
@@ -768,9 +772,10 @@ def test_unrelated_commit_starts_no_compiler(
     commit = _run(["git", "commit", "-m", "docs"], hooked, env, timeout=900)
     out = commit.stdout + commit.stderr
     assert commit.returncode == 0, out
-    assert re.search(r"lantern fx-check.*\(no files to check\)Skipped", out), out
+    # fx-check runs on every commit (to see deletions) and passes without a compiler.
+    assert re.search(r"lantern fx-check.*Passed", out), out
     run = _pre_commit(hooked, env, "run", "fx-check", "--files", "README.md", "pyproject.toml")
-    assert run.returncode == 0 and "Skipped" in run.stdout, run.stdout
+    assert run.returncode == 0 and "Passed" in run.stdout, run.stdout
     # The hook itself, handed a file that matches `files` outside hlsl/: nothing started.
     (hooked / "docs").mkdir()
     (hooked / "docs" / "snippet.hlsl").write_text("float4 x;\n")
@@ -800,4 +805,27 @@ def test_fx_render_runs_in_the_manual_stage_and_can_be_skipped(
     )  # fmt: skip
     assert skipped.returncode == 0, skipped.stdout
     assert re.search(r"lantern fx-render.*Skipped", skipped.stdout), skipped.stdout
-    assert re.search(r"lantern fx-check.*Passed", skipped.stdout), skipped.stdout
+    assert "fx-check" not in skipped.stdout  # fx-check is a pre-commit-stage hook only
+
+
+def test_deleting_an_effect_removes_its_outputs_in_the_commit(
+    hooked: Path, base_env: dict[str, str]
+) -> None:
+    """pre-commit passes no deleted file; fx-check runs on every commit and sees from
+    the manifest that an effect is gone: it removes the outputs, fails once, and the
+    commit passes after `git add`."""
+    env = base_env
+    _pre_commit(hooked, env, "install")
+    assert (hooked / "generated" / "tinted").is_dir()
+    _git(hooked, env, "rm", "-q", "hlsl/tinted.fx")
+    first = _run(["git", "commit", "-m", "no tint"], hooked, env, timeout=900)
+    out = first.stdout + first.stderr
+    assert first.returncode == 1, out
+    assert re.search(r"lantern fx-check.*Failed", out), out
+    assert re.search(r"generated/tinted/\S+ \(removed\)", out), out
+    assert not (hooked / "generated" / "tinted").exists()
+    _git(hooked, env, "add", "-A", "generated")
+    second = _run(["git", "commit", "-m", "no tint"], hooked, env, timeout=900)
+    out = second.stdout + second.stderr
+    assert second.returncode == 0, out
+    assert _git(hooked, env, "status", "--porcelain") == ""

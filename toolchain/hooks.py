@@ -85,6 +85,26 @@ def _jobs(args: argparse.Namespace) -> int | None:
     return jobs
 
 
+def _deleted_inputs(config: Config) -> list[str]:
+    """Effects and includes the manifest records that are gone from the source folder:
+    pre-commit passes no deleted file, so every commit looks (a JSON read, no build code)."""
+    try:
+        manifest = json.loads((config.output / "manifest.json").read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        return []
+    effects = manifest.get("effects") if isinstance(manifest, dict) else None
+    if not isinstance(effects, dict) or not config.source.is_dir():
+        return []
+    gone: list[str] = []
+    for entry in effects.values():
+        if not isinstance(entry, dict):
+            continue
+        for name in [entry.get("source"), *entry.get("includes", [])]:
+            if isinstance(name, str) and not (config.source / name).is_file():
+                gone.append(name)
+    return sorted(set(gone))
+
+
 def _not_compiled(paths: list[Path], config: Config) -> list[Diagnostic]:
     """A ``.fx`` handed to the hook that the build does not compile (an ``exclude``
     glob or a hidden folder) is named, never passed in silence."""
@@ -109,7 +129,7 @@ def fx_check(args: argparse.Namespace, config: Config, emit: Emit) -> int:
     """Build what the files touch; 1 on shader errors or when files under the output changed."""
     files: list[str] = args.files
     jobs = _jobs(args)
-    if not relevant_files(files, config):
+    if not relevant_files(files, config) and not _deleted_inputs(config):
         return _nothing_to_do("fx-check", files, config, args.format, emit)
     _need_source(config)
     from toolchain.build import builder
