@@ -329,3 +329,18 @@ def test_validate_refuses_stale_outputs(tmp_path: Path) -> None:
         "validate", "lamp-face", "--backends", "gl", "--generated", "generated", cwd=project
     )
     assert proc.returncode == 0, proc.stderr
+
+
+def test_doctor_lists_what_is_found_and_what_is_missing(tmp_path: Path) -> None:
+    proc = run_lantern("doctor")
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    lines = proc.stdout.splitlines()
+    assert any(ln.startswith("ok       glslangValidator: ") for ln in lines), lines
+    assert any(ln.startswith("ok       Vulkan (lavapipe): ") for ln in lines), lines
+    missing = run_lantern("doctor", env={"LANTERN_SPIRV_CROSS": str(tmp_path / "none")})
+    assert missing.returncode == 1
+    assert "missing  spirv-cross: install spirv-cross" in missing.stdout.splitlines()
+    assert "1 required part(s) missing" in missing.stderr
+    no_gl = run_lantern("doctor", env={"LANTERN_OSMESA_LIBRARY": str(tmp_path / "no.so"),
+                                       "EGL_PLATFORM": "none-such"})  # fmt: skip
+    assert "Traceback" not in no_gl.stdout + no_gl.stderr

@@ -106,6 +106,7 @@ def make_parser() -> argparse.ArgumentParser:
     v.add_argument("--repeat", type=int, default=1, help=argparse.SUPPRESS)
     _common(v)
     sub.add_parser("scenes", help="list the validation scenes, name first")
+    sub.add_parser("doctor", help="list the tools and drivers found; exit 1 if one is missing")
     h = sub.add_parser("hook", help="the pre-commit hooks: fx-check FILES..., fx-render FILES...")
     from toolchain.hooks import add_parsers
 
@@ -145,6 +146,10 @@ def _dispatch(args: argparse.Namespace) -> int:
 
     if args.command == "compile":
         return _compile(args)
+    if args.command == "doctor":
+        from toolchain import doctor
+
+        return doctor.run()
     config = load_config()
     if args.command in ("build", "check"):
         return _build_or_check(args, config.source, config.output, _options(args, config.build))

@@ -169,6 +169,11 @@ def _cache_file() -> Path:
     return Path(base) / "lantern" / "tool-versions.json"
 
 
+def version_of(tool: str) -> str:
+    """The tool's version line, asked now (``versions`` caches all three)."""
+    return _ask_version(tool)
+
+
 def _ask_version(tool: str) -> str:
     result = run(tool, TOOLS[tool][1])
     text = (result.stdout + result.stderr).strip().splitlines()
