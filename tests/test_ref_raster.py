@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import functools
+import re
 import time
 from typing import Any
 
@@ -578,3 +579,27 @@ def test_edges_a_grid_step_from_pixel_centres() -> None:
             np.testing.assert_array_equal(mask, plain >= 0)
         prims += int((prim >= 0).sum())
     assert prims > 400
+
+
+def test_long_renders_report_progress(monkeypatch: pytest.MonkeyPatch) -> None:
+    """A long reference render says how far it is (validate prints it); a short one
+    stays quiet within PROGRESS_EVERY_S."""
+    from toolchain.engines.ref import raster as r
+
+    said: list[str] = []
+    monkeypatch.setattr(r, "PROGRESS", said.append)
+    n = 600
+    x = np.linspace(-0.9, 0.9, n)
+    clip = np.zeros((3 * n, 4))
+    clip[0::3] = np.stack([x, np.full(n, -0.5), np.full(n, 0.5), np.ones(n)], axis=1)
+    clip[1::3] = np.stack([x + 0.05, np.full(n, -0.5), np.full(n, 0.5), np.ones(n)], axis=1)
+    clip[2::3] = np.stack([x, np.full(n, 0.5), np.full(n, 0.5), np.ones(n)], axis=1)
+    indices = np.arange(3 * n).reshape(n, 3)
+    r.rasterize(clip, {}, indices, 32, 32)
+    assert said == []  # quick: nothing to report
+    monkeypatch.setattr(r, "PROGRESS_EVERY_S", 0.0)
+    r.rasterize(clip, {}, indices, 32, 32)
+    assert said, "no progress reported"
+    for line in said:
+        m = re.fullmatch(r"(\d+) of (\d+) triangles \((\d+) %\)", line)
+        assert m and 0 < int(m[1]) < int(m[2]), line

@@ -234,8 +234,11 @@ def run_validate(args: argparse.Namespace, config: Config) -> int:
     ref_info = ref_engine.open()
     refs = {}
     edges = {}
+    from toolchain.engines.ref import raster
+
     for name, job in jobs.items():
         executor.progress(f"reference {name}")
+        raster.PROGRESS = lambda text, name=name: executor.progress(f"reference {name}: {text}")
         refs[name] = ref_engine.render_passes(job)
         if len(job) > 1:
             # Post-processing: the final pass is one quad, so the edges that matter
@@ -245,6 +248,7 @@ def run_validate(args: argparse.Namespace, config: Config) -> int:
                 [RenderPass("frame", first.width, first.height, first.clear_color, first.draws)]
             )
             edges[name] = alone.primitive
+    raster.PROGRESS = None
     runs = {b: executor.collect(b, *children[b]) for b in backends}
     for b, r in runs.items():
         if r.unavailable:

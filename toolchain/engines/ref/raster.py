@@ -81,6 +81,8 @@ one), only faster:
 from __future__ import annotations
 
 import math
+import time
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
@@ -471,6 +473,28 @@ def _clip_all(
     return np.concatenate(parts), np.concatenate(owners).astype(np.intp), weights
 
 
+# Where long renders report how far they are (``validate`` points it at its
+# progress line); None: silent.  A render says nothing in its first seconds.
+PROGRESS: Callable[[str], None] | None = None
+PROGRESS_EVERY_S = 5.0
+
+
+class Progress:
+    """Reports ``i of n triangles`` at most every ``PROGRESS_EVERY_S`` seconds."""
+
+    def __init__(self, total: int) -> None:
+        self.total = total
+        self.last = time.monotonic()
+
+    def tick(self, done: int) -> None:
+        if PROGRESS is None:
+            return
+        now = time.monotonic()
+        if now - self.last >= PROGRESS_EVERY_S:
+            self.last = now
+            PROGRESS(f"{done} of {self.total} triangles ({100 * done // max(1, self.total)} %)")
+
+
 @dataclass
 class _Draw:
     """One draw rasterised into a ``Rasterizer``: its sub-triangles are the ids
@@ -584,9 +608,12 @@ class Rasterizer:
         small = ((size <= _SMALL).all(axis=1) & (size.prod(axis=1) <= _STRIP_PIXELS)).tolist()
         steps = np.arange(_SMALL)
         col_terms = row_terms = np.empty((0, 3, _SMALL))
+        watch = Progress(len(boxes))
         for i in range(len(boxes)):
             j = i % _BLOCK
             if j == 0:
+                if i:
+                    watch.tick(i)
                 blk = slice(i, i + _BLOCK)
                 px = (ed.box[blk, 0, None] + steps).astype(np.float64) + 0.5
                 py = (ed.box[blk, 2, None] + steps).astype(np.float64) + 0.5
