@@ -18,7 +18,7 @@ as fxc's ``/D`` sets them.  A ``--define`` overrides the project's value.
 from __future__ import annotations
 
 import json
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 SPIRV = "spirv"
 # "spirv", then the ids of compile.dialects.DIALECTS in their order (a test keeps the
@@ -49,9 +49,7 @@ class BuildOptions:
     def with_defines(self, extra: dict[str, str]) -> BuildOptions:
         merged = dict(self.defines)
         merged.update(extra)
-        return BuildOptions(
-            self.targets, tuple(sorted(merged.items())), self.profile_rules, self.exclude
-        )
+        return replace(self, defines=tuple(sorted(merged.items())))
 
 
 DEFAULT_OPTIONS = BuildOptions()

@@ -143,7 +143,6 @@ class _Counter:
         self.constants: dict[int, int] = {}
         self.components: dict[int, int] = {}  # type id -> components (vectors, matrix columns)
         self.columns: dict[int, int] = {}  # matrix type id -> columns
-        self.result_type: dict[int, int] = {}
         self.functions: dict[int, tuple[int, int]] = {}  # id -> instruction range
         self.entry_id = -1
         self.memo: dict[int, Estimate] = {}
@@ -175,8 +174,6 @@ class _Counter:
             elif op == OP_FUNCTION_END and current >= 0:
                 self.functions[current] = (self.functions[current][0], k)
                 current = -1
-            if n >= 3 and op not in (OP_STORE,):
-                self.result_type.setdefault(w[i + 2], w[i + 1])
 
     def entry(self) -> Estimate:
         return self.function(self.entry_id)
@@ -280,9 +277,6 @@ class _Counter:
         if ok:
             self.uniform.add(result)
         return ok
-
-    def _width(self, result_id: int) -> int:
-        return self.components.get(self.result_type.get(result_id, 0), 1)
 
     def _cost(self, op: int, i: int) -> int:
         w = self.w

@@ -208,9 +208,8 @@ def _slots(semantic: str, type_name: str, path: str, coord: Coord) -> list[Slot]
     ]
 
 
-def _vector_check(slot: Slot, what: str, errors: list[Diagnostic]) -> int:
-    n = components(slot.type)
-    if n is None:
+def _vector_check(slot: Slot, what: str, errors: list[Diagnostic]) -> None:
+    if components(slot.type) is None:
         errors.append(
             Diagnostic(
                 slot.coord,
@@ -219,8 +218,6 @@ def _vector_check(slot: Slot, what: str, errors: list[Diagnostic]) -> int:
                 "FX3021",
             )
         )
-        return 4
-    return n
 
 
 def vertex_wrapper(

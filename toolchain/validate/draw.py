@@ -23,7 +23,7 @@ from toolchain.diagnostics import Coord, Diagnostic, EnvironmentProblem, Lantern
 from toolchain.engines.base import DrawCall, RenderPass, Texture, VertexAttribute
 from toolchain.frontend.source import display_path
 from toolchain.scenes import geometry, xna
-from toolchain.scenes.loader import Scene, SceneText, TextureSource
+from toolchain.scenes.loader import BLOOM_EFFECT, Scene, SceneText, TextureSource
 
 _NUMERIC = re.compile(r"^(bool|int|uint|dword|half|float|double)([1-4])?(?:x([1-4]))?$")
 SEMANTIC_BINDINGS = (
@@ -318,7 +318,6 @@ class _Binder:
 
 
 _PLACEHOLDER = np.zeros((1, 1, 4), dtype=np.uint8)
-BLOOM_EFFECT = "bloom.fx"
 BLOOM_TAPS = 15
 
 
