@@ -122,6 +122,13 @@ def make_parser() -> argparse.ArgumentParser:
     v.add_argument("--repeat", type=int, default=1, help=argparse.SUPPRESS)
     _common(v)
     sub.add_parser("scenes", help="list the validation scenes, name first")
+    g = sub.add_parser(
+        "guide",
+        help="how to draw the outputs in an engine (Markdown); with EFFECT, its layout",
+    )
+    g.add_argument("effect", nargs="?", metavar="EFFECT", help="a manifest key, e.g. lamp")
+    g.add_argument("--generated", type=Path, help="the output folder (default: [tool.lantern])")
+    g.add_argument("--scenes", action="store_true", help="print the scene file schema instead")
     sub.add_parser("doctor", help="list the tools and drivers found; exit 1 if one is missing")
     h = sub.add_parser("hook", help="the pre-commit hooks: fx-check FILES..., fx-render FILES...")
     from toolchain.hooks import add_parsers
@@ -163,6 +170,8 @@ def _dispatch(args: argparse.Namespace) -> int:
         for line in list_scenes(config):
             print(line)
         return 0
+    if args.command == "guide":
+        return _guide(args, config.output)
     if args.command == "validate":
         from toolchain.validate.options import from_args
         from toolchain.validate.run import run_validate
@@ -210,6 +219,38 @@ def _build_or_check(
     if args.format != "json" and not problems:
         print(f"lantern: {out}/ is up to date", file=sys.stderr)
     return 1 if problems else 0
+
+
+def _guide(args: argparse.Namespace, output: Path) -> int:
+    from toolchain import guide
+
+    if args.scenes or args.effect is None:
+        if args.scenes and args.effect is not None:
+            raise EnvironmentProblem("guide: give an EFFECT or --scenes, not both", "FX9000")
+        sys.stdout.write(guide.scene_schema() if args.scenes else guide.general())
+        return 0
+    import json
+
+    from toolchain.build.model import Manifest, ManifestError
+    from toolchain.frontend.source import display_path
+
+    folder: Path = args.generated or output
+    path = folder / "manifest.json"
+    try:
+        manifest = Manifest.from_json(json.loads(path.read_text(encoding="utf-8")))
+    except FileNotFoundError:
+        raise EnvironmentProblem(
+            f"{display_path(path)}: no manifest (run `lantern build`)", "FX6010"
+        ) from None
+    except (ValueError, ManifestError) as exc:
+        raise EnvironmentProblem(f"{display_path(path)}: {exc}", "FX6010") from None
+    if args.effect not in manifest.effects:
+        known = ", ".join(sorted(manifest.effects)) or "none"
+        raise EnvironmentProblem(
+            f"{display_path(path)} has no effect {args.effect!r} (it has: {known})", "FX9011"
+        )
+    sys.stdout.write(guide.effect(manifest, args.effect))
+    return 0
 
 
 def _compile(args: argparse.Namespace) -> int:

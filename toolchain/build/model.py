@@ -340,7 +340,7 @@ class Varying(InterfaceVariable):
 
 @dataclass(frozen=True)
 class Output:
-    """A fragment output: a render target (its location) or a builtin (None: SV_Depth)."""
+    """A fragment output: a render target (its location) or a builtin (location null: SV_Depth)."""
 
     semantic: str
     location: int | None
@@ -378,6 +378,9 @@ class Variant:
 
 @dataclass(frozen=True)
 class Pass:
+    """One pass: its render states as written, the reflection of its interface
+    (attributes, varyings, render targets) and its two stages."""
+
     name: str
     annotations: dict[str, JsonValue]
     render_states: tuple[tuple[str, str], ...]  # (state, value) as written
@@ -429,6 +432,8 @@ class Pass:
 
 @dataclass(frozen=True)
 class Technique:
+    """A technique and its passes, in draw order."""
+
     name: str
     annotations: dict[str, JsonValue]
     passes: tuple[Pass, ...]
@@ -509,22 +514,22 @@ class StructField:
 class Uniform:
     """A parameter in the uniform block.  ``offset`` is the SPIR-V Offset of the
     member (std140: the HLSL unit pins every member there with ``packoffset``) and
-    the only offset an engine may use; None: glslang removed it, no code reads it.
+    the only offset an engine may use; null: glslang removed it, no code reads it.
     Every numeric parameter occupies float32 slots whatever its HLSL ``type``
     (``bool``, ``int``, ``half`` included), as in D3D9's float constant registers."""
 
     name: str
     type: str  # the HLSL spelling
-    array: tuple[int, ...]  # dimensions, () for none
+    array: tuple[int, ...]  # dimensions, [] for none
     semantic: str | None
     register: str | None
     offset: int | None
     size: int  # bytes in the block (std140; an array's stride times its count)
     matrix_layout: str | None  # "row_major" | "column_major" for a matrix
-    default: JsonValue  # the folded initialiser, or None
+    default: JsonValue  # the folded initialiser, or null
     annotations: dict[str, JsonValue]
     builtin: str | None = None  # "sprite" | "pixel_offset": added by the build
-    fields: tuple[StructField, ...] | None = None  # a struct's members; None: not a struct
+    fields: tuple[StructField, ...] | None = None  # a struct's members
 
     @property
     def count(self) -> int:
@@ -647,6 +652,8 @@ class SamplerStates:
 
 @dataclass(frozen=True)
 class Sampler:
+    """A sampler parameter: its register, its binding (the GLSL texture unit) and states."""
+
     name: str
     type: str  # sampler2D / samplerCUBE / sampler3D / sampler1D
     register: str  # "s0"
@@ -786,6 +793,8 @@ class EffectEntry:
 
 @dataclass(frozen=True)
 class Toolchain:
+    """The lantern that wrote the manifest."""
+
     name: str  # "lantern"
     version: str
 

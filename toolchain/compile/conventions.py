@@ -69,6 +69,13 @@ from __future__ import annotations
 
 from typing import Any
 
+from toolchain.translate.semantics import VARYING_LOCATIONS, VERTEX_INPUT_LOCATIONS, folded
+
+
+def _locations(table: dict[str, int]) -> str:
+    return ", ".join(f"{names} {locs}" for names, locs in folded(table))
+
+
 # How much of the half pixel the vertex stages move the geometry in x and y.  An
 # edge that D3D9 puts exactly on a row of sample points is a tie, which D3D9's
 # top-left rule gives to the top edge.  GL breaks ties in its own window space,
@@ -113,9 +120,9 @@ CONVENTIONS: dict[str, Any] = {
     "SPIR-V, GLSL 330, ES 300 and 450; GLSL 120 and ES 100 get the same bytes as "
     "the register array 'uniform vec4 Globals[N]' (N = size / 16, like D3D9's c0..cN)",
     "sampler_binding": "1 + the D3D9 s-register, set 0; in GLSL the texture unit",
-    "vertex_input_locations": "by semantic: POSITION0 0, BLENDWEIGHT0 1, NORMAL0 2, COLOR0 3, "
-    "COLOR1 4, BLENDINDICES0 5, TANGENT0 6, BINORMAL0 7, TEXCOORD0-7 8-15",
-    "varying_locations": "by semantic: TEXCOORD0-9 0-9, COLOR0-1 10-11, FOG0 12; names v_<SEMANTIC>",
+    # From translate.semantics' tables, so the manifest says what the wrapper does.
+    "vertex_input_locations": f"by semantic: {_locations(VERTEX_INPUT_LOCATIONS)}",
+    "varying_locations": f"by semantic: {_locations(VARYING_LOCATIONS)}; names v_<SEMANTIC>",
     "vertex_color_clamp": "COLORn outputs of vs_1_1..vs_2_x are saturated, as D3D9 does",
     "numeric_parameters": "bool, int, uint, half and double parameters are stored as float32 "
     "of the same shape (D3D9's float constant registers): write 1.0 / 0.0 for a bool, "

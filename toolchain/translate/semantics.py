@@ -72,6 +72,30 @@ POSITION = "POSITION0"  # the vertex position; POSITION1.. are ordinary varyings
 POINT_SIZE = "PSIZE0"
 
 
+def folded(table: dict[str, int]) -> list[tuple[str, str]]:
+    """A location table as (semantics, locations) rows, runs of one usage folded
+    (TEXCOORD0-7, 8-15): the manifest's conventions and ``lantern guide`` print it."""
+    items = list(table.items())
+    out: list[tuple[str, str]] = []
+    i = 0
+    while i < len(items):
+        name, loc = items[i]
+        usage = name.rstrip("0123456789")
+        j = i
+        while (
+            j + 1 < len(items)
+            and items[j + 1][0].rstrip("0123456789") == usage
+            and items[j + 1][1] == items[j][1] + 1
+        ):
+            j += 1
+        if j > i:
+            out.append((f"{name}-{items[j][0][len(usage) :]}", f"{loc}-{items[j][1]}"))
+        else:
+            out.append((name, str(loc)))
+        i = j + 1
+    return out
+
+
 # The semantics fxc knows for SM1-SM3 stage inputs and outputs: the D3DDECLUSAGE
 # names, plus the pixel shader's system values VPOS and VFACE.
 D3D9_USAGES = (
