@@ -10,15 +10,26 @@ Compiler tests (``test_compiler_*.py``) use:
     ``source = "shaders"``, ``output = "out"``, and one good effect
     (``shaders/good.fx``) already built into ``out/``.  The template is built
     once per session (per xdist worker) and copied.
+
+Validator tests may share one run of the default suite:
+
+``default_report``
+    ``lantern validate`` of this repository's default scenes on every backend,
+    run once per test session and shared by the xdist workers (the first to ask
+    runs it under a file lock, the others wait and read it): its exit status,
+    stderr, ``report.json`` and report folder.  Read-only.
 """
 
 from __future__ import annotations
 
+import fcntl
+import json
 import os
 import shutil
 import subprocess
 import sys
 from collections.abc import Callable, Iterator, Mapping
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, TypeVar
 
@@ -112,3 +123,34 @@ def lantern_project(_project_template: Path, tmp_path: Path) -> Path:
     project = tmp_path / "project"
     shutil.copytree(_project_template, project)
     return project
+
+
+def shared_temp(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """A temporary folder every xdist worker of this session sees (the session's own
+    temporary folder without workers)."""
+    base = tmp_path_factory.getbasetemp()
+    return base.parent if os.environ.get("PYTEST_XDIST_WORKER") else base
+
+
+@dataclass(frozen=True)
+class DefaultReport:
+    returncode: int
+    stderr: str
+    doc: dict[str, Any]
+    folder: Path  # index.html, report.json, junit.xml, images/
+
+
+@pytest.fixture(scope="session")
+def default_report(tmp_path_factory: pytest.TempPathFactory) -> DefaultReport:
+    shared = shared_temp(tmp_path_factory)
+    folder = shared / "default-report"
+    record = shared / "default-report.json"
+    with (shared / "default-report.lock").open("w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)  # released when the file closes
+        if not record.exists():
+            proc = run_cli(["validate", "--report", str(folder)], REPO, timeout=600)
+            record.write_text(json.dumps({"returncode": proc.returncode, "stderr": proc.stderr}))
+    result = json.loads(record.read_text())
+    report = folder / "report.json"
+    doc = json.loads(report.read_text()) if report.exists() else {}
+    return DefaultReport(result["returncode"], result["stderr"], doc, folder)

@@ -162,10 +162,10 @@ def test_glslang_hang(lantern_project: Path, lantern_cli: RunLantern, tmp_path: 
         lantern_project,
         lantern_cli,
         LANTERN_GLSLANGVALIDATOR=str(tool),
-        LANTERN_TOOL_TIMEOUT="2",
+        LANTERN_TOOL_TIMEOUT="1",
     )
     assert lines == [
-        "shaders/good.fx:26:24: error: glslangValidator did not finish within 2 s and was "
+        "shaders/good.fx:26:24: error: glslangValidator did not finish within 1 s and was "
         "stopped while working on effect good, technique OutParams, pass P0, vertex stage "
         "[FX9003]"
     ]

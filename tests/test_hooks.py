@@ -253,7 +253,6 @@ def base_env(tmp_path_factory: pytest.TempPathFactory) -> dict[str, str]:
         GIT_CONFIG_NOSYSTEM="1",
         PRE_COMMIT_HOME=str(_cache_root() / "pre-commit"),
         PRE_COMMIT_COLOR="never",
-        PYTHONDONTWRITEBYTECODE="1",
     )
     return env
 

@@ -12,6 +12,7 @@ from pathlib import Path
 
 import pytest
 
+from tests.conftest import DefaultReport
 from tests.validate_helpers import ROOT, run_lantern, statuses, validate
 
 GOOD = (ROOT / "hlsl" / "scenes" / "lamp_face.toml").read_text()
@@ -147,23 +148,26 @@ def test_crashing_vulkan_driver_is_isolated(tmp_path: Path) -> None:
     assert proc.returncode == 2
 
 
-def test_report_files_and_schema(tmp_path: Path) -> None:
-    proc, doc = validate(tmp_path / "r", "lamp-face", "lamp-wrap")
-    assert proc.returncode == 0, proc.stderr
+def test_report_files_and_schema(default_report: DefaultReport) -> None:
+    doc, r = default_report.doc, default_report.folder
+    assert default_report.returncode == 0, default_report.stderr
     assert doc["schema"] == 1
     for c in doc["cases"]:
         assert {"scene", "backend", "status", "max_abs_error"} <= set(c)
         assert c["status"] in ("pass", "warn", "fail", "unavailable")
         for rel in c["images"].values():
-            assert (tmp_path / "r" / rel).is_file()
+            assert (r / rel).is_file()
     assert {d for d in doc["devices"]} == {"gl", "gles", "vk", "ref"}
     for b in ("gl", "gles", "vk"):
         details = doc["devices"][b]["details"]
         assert details.get("mesa") or "Mesa" in details.get("driver", "")
-    suite = ET.parse(tmp_path / "r" / "junit.xml").getroot().find("testsuite")
+    suite = ET.parse(r / "junit.xml").getroot().find("testsuite")
     assert suite is not None
-    assert len(suite.findall("testcase")) == 2 * 6  # gl330 gl120 es300 es100 vk vk450
-    html = (tmp_path / "r" / "index.html").read_text()
+    scenes = {c["scene"] for c in doc["cases"]}
+    assert "lamp-wrap" in scenes
+    # gl330 gl120 es300 es100 vk vk450 for each scene
+    assert len(suite.findall("testcase")) == len(scenes) * 6
+    html = (r / "index.html").read_text()
     assert "lamp-wrap" in html and "<script>" in html
     assert "&lt;" not in doc["generated"]
 
@@ -183,10 +187,9 @@ CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
 
 @pytest.mark.skipif(CHROMIUM is None, reason="Debian package chromium is not installed")
 @pytest.mark.slow
-def test_report_renders_in_headless_chromium(tmp_path: Path) -> None:
-    report = tmp_path / "r"
-    proc, doc = validate(report)
-    assert proc.returncode == 0, proc.stderr
+def test_report_renders_in_headless_chromium(tmp_path: Path, default_report: DefaultReport) -> None:
+    report, doc = default_report.folder, default_report.doc
+    assert default_report.returncode == 0, default_report.stderr
     flags = [
         "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
         "--disable-background-networking", "--disable-component-update", "--disable-sync",

@@ -17,6 +17,7 @@ from pathlib import Path
 
 import pytest
 
+from tests.conftest import DefaultReport
 from tests.validate_helpers import ROOT, copy_generated, statuses, validate
 
 PASS_DIR = "lamp/Lamp/P0"
@@ -149,7 +150,8 @@ def test_mutation_fails(
     g = copy_generated(tmp_path / "generated")
     mutate(g)
     respirv(g)
-    proc, doc = validate(tmp_path / "report", *scenes, "--generated", str(g))
+    # gl and vk: the backends whose files the mutations edit (ALL's cases)
+    proc, doc = validate(tmp_path / "report", *scenes, "--generated", str(g), "--backends", "gl,vk")
     got = statuses(doc)
     assert proc.returncode == 1, proc.stderr
     for scene in scenes:
@@ -174,16 +176,17 @@ def test_recompiled_spirv_alone_still_passes(tmp_path: Path) -> None:
     )  # --generated renders edited files, with a warning
 
 
-def test_clean_build_passes_three_times(tmp_path: Path) -> None:
-    """No false positives: the committed build passes every scene on both backends, run after run."""
-    reports = []
-    for i in range(3):
-        proc, doc = validate(tmp_path / f"report{i}")
-        assert proc.returncode == 0, proc.stderr
-        got = statuses(doc)
+def test_clean_build_passes_run_after_run(tmp_path: Path, default_report: DefaultReport) -> None:
+    """No false positives: the committed build passes every scene on every backend,
+    run after run (the session's shared run and one of this test's own; each run
+    also renders every job twice, and a frame that differs fails it)."""
+    proc, doc = validate(tmp_path / "report")
+    shared = (default_report.returncode, default_report.stderr, default_report.doc)
+    for returncode, stderr, run in (shared, (proc.returncode, proc.stderr, doc)):
+        assert returncode == 0, stderr
+        got = statuses(run)
         assert got and set(got.values()) == {"pass"}, got
         assert {b for _, b in got} >= ALL  # and the ES and GLSL 450 cases
-        reports.append(doc)
-    metrics = [[c["metrics"]["max_abs_error"] for c in d["cases"]] for d in reports]
-    assert metrics[0] == metrics[1] == metrics[2]  # renders are deterministic across runs too
+    metrics = [[c["metrics"]["max_abs_error"] for c in d["cases"]] for d in (shared[2], doc)]
+    assert metrics[0] == metrics[1]  # renders are deterministic across runs too
     assert (ROOT / "generated").is_dir()

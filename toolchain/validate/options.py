@@ -45,7 +45,11 @@ def add_render_arguments(p: argparse.ArgumentParser) -> None:
         "--backends", default=",".join(BACKENDS), help=f"comma-separated: {', '.join(BACKENDS)}"
     )
     p.add_argument("--gl-context", choices=("auto", "osmesa", "egl"), default="auto")
-    p.add_argument("--report", type=Path, help="report folder (default build/report)")
+    p.add_argument(
+        "--report",
+        type=Path,
+        help="report folder (default: [tool.lantern] report, else build/report)",
+    )
     p.add_argument(
         "--allow-missing",
         action="append",
