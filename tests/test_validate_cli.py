@@ -207,7 +207,7 @@ def test_report_renders_in_headless_chromium(tmp_path: Path, default_report: Def
     expected = sum(
         1 + 3 * len([c for c in doc["cases"] if c["scene"] == s])
         for s in {c["scene"] for c in doc["cases"]}
-    )
+    ) + sum("image" in x for x in doc["cross"])  # the gl330-vs-vk difference
     assert images == expected and broken == 0
     shot = ROOT / "build" / "report-screenshot.png"
     shot.parent.mkdir(exist_ok=True)

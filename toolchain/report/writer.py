@@ -7,14 +7,27 @@ report.json (schema 1)::
      "tools": {...}, "summary": {"pass": n, "warn": n, "fail": n, "unavailable": n},
      "cases": [{"scene", "backend", "status": "pass"|"warn"|"fail"|"unavailable",
                 "max_abs_error": LSB | null, "mean_abs_error": LSB | null,
-                "reasons": [str], "metrics": {...}, "images": {"frame", "diff", "mask"}}],
+                "time_s": seconds | null, "reasons": [str], "metrics": {...},
+                "images": {"frame", "diff", "mask"}}],
      "cross": [{"scene", "a", "b", "bit_identical_fraction", "max_abs_difference",
-                "max_abs_difference_interior", "status"}]}
+                "max_abs_difference_interior", "status", "image"?}],
+     "scenes": [{"scene", "auto": bool, "file": path | null,
+                 "sources": [{"effect", "technique", "path", "line"}],
+                 "reference_time_s": seconds | null, "reference_suspect": bool}],
+     "coverage": {"techniques": n, "uncovered": [{"effect", "technique"}]}}
+
+``time_s`` is the wall time of the case's first render in its backend's child
+process (3 decimals; null when it was not rendered), ``reference_time_s`` that
+of the scene's reference frame.  ``image`` (on the gl330-vs-vk pair only) is
+the heatmap of their difference, scaled as the cases' ``diff`` images.
+``reference_suspect`` is true when every judged case of the scene fails but
+the backends agree with one another.  ``coverage.uncovered`` lists the built
+techniques no validated scene draws.
 
 The JUnit file has one testcase per scene × backend (classname
-``lantern.<scene>``); a failing case carries its numbers in the failure
-message, an unavailable one is an error, a warning is a pass with
-``system-out``.
+``lantern.<scene>``, ``time`` its ``time_s``; the testsuite's ``time`` their
+sum); a failing case carries its numbers in the failure message, an
+unavailable one is an error, a warning is a pass with ``system-out``.
 """
 
 from __future__ import annotations
@@ -29,27 +42,53 @@ from xml.etree import ElementTree as ET
 
 import jinja2
 
+from toolchain.report.page import FILTERS, SUSPECT, worst
 from toolchain.report.states import COLUMNS as STATE_COLUMNS
 
 
 def _env() -> jinja2.Environment:
-    return jinja2.Environment(
+    env = jinja2.Environment(
         loader=jinja2.PackageLoader("toolchain.report", "templates"),
         autoescape=jinja2.select_autoescape(["html", "j2"], default=True),
         undefined=jinja2.StrictUndefined,
         trim_blocks=True,
         lstrip_blocks=True,
+        # Every value passes a filter of report/page.py, so no None/True reaches the page.
+        finalize=_no_repr,
     )
+    env.filters.update(FILTERS)
+    return env
+
+
+def _no_repr(value: Any) -> Any:
+    """The last guard for a value printed without a filter: None/booleans as words."""
+    from toolchain.report.page import show
+
+    return show(value) if value is None or isinstance(value, bool) else value
+
+
+def render_html(page: dict[str, Any]) -> str:
+    """index.html from ``page_from``'s dict."""
+    return _env().get_template("report.html.j2").render(**page)
 
 
 def page_from(
     doc: dict[str, Any], scenes: list[dict[str, Any]], full_scale: float, tolerance_text: str
 ) -> dict[str, Any]:
-    """What the HTML page shows: the report document's summary, devices, tools and
-    cases, the scenes with their images, and how to read the difference images."""
+    """What the HTML page shows: the report document's summary, devices, tools,
+    cases and coverage, the scenes with their images (each marked ``failed`` when a
+    case fails, for the page's filter), and how to read the difference images."""
     page = {k: doc[k] for k in ("cases", "summary", "devices", "tools", "generated")}
+    shown = [
+        {**s, "failed": any(c["status"] == "fail" for c in s["cases"]), "worst": worst(s["cases"])}
+        for s in scenes
+    ]
+    coverage = doc.get("coverage", {"techniques": 0, "uncovered": []})
     page.update(
-        scenes=scenes,
+        scenes=shown,
+        backends=[c["backend"] for c in scenes[0]["cases"]] if scenes else [],
+        coverage=coverage,
+        suspect_text=SUSPECT,
         amplify=f"{255 / full_scale:.0f}",
         full_scale=f"{full_scale:g}",
         tolerance_text=tolerance_text,
@@ -67,9 +106,16 @@ def junit(doc: dict[str, Any]) -> bytes:
         failures=str(sum(c["status"] == "fail" for c in cases)),
         errors=str(sum(c["status"] == "unavailable" for c in cases)),
         skipped="0",
+        time=f"{sum(c.get('time_s') or 0.0 for c in cases):.3f}",
     )
     for c in cases:
-        tc = ET.SubElement(suite, "testcase", classname=f"lantern.{c['scene']}", name=c["backend"])
+        tc = ET.SubElement(
+            suite,
+            "testcase",
+            classname=f"lantern.{c['scene']}",
+            name=c["backend"],
+            time=f"{c.get('time_s') or 0.0:.3f}",
+        )
         m = c.get("metrics", {})
         numbers = (
             f"max_abs_error={c['max_abs_error']} LSB, interior={m.get('max_abs_error_interior')}, "
@@ -104,7 +150,7 @@ def write_report(
             p.write_bytes(data)
         (tmp / "report.json").write_text(json.dumps(doc, indent=2, sort_keys=True) + "\n")
         (tmp / "junit.xml").write_bytes(junit(doc))
-        html = _env().get_template("report.html.j2").render(**page)
+        html = render_html(page)
         (tmp / "index.html").write_text(html)
         os.chmod(tmp, 0o755)
         old = folder.with_name(folder.name + ".old")

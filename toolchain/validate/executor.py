@@ -5,7 +5,8 @@ its own process down: the parent reports that backend ``unavailable`` (or
 its cases failed) with the reason, and the other backend still runs.  The
 child is forked before any GL or Vulkan state exists in the parent, renders
 every job twice (determinism is part of the verdict) and sends the frames
-back through a pipe.
+back through a pipe, with the wall time of each case's first render
+(``BackendRun.times``, for the report).
 
 Backend cases (``CASES``), one child per backend:
 
@@ -35,6 +36,7 @@ import signal
 import subprocess
 import sys
 import tempfile
+import time
 import traceback
 from dataclasses import dataclass, field, replace
 from pathlib import Path
@@ -64,6 +66,8 @@ class BackendRun:
     errors: dict[tuple[str, str], str] = field(default_factory=dict)
     # (scene, case) -> why the case was not rendered (a dialect not built or skipped)
     skipped: dict[tuple[str, str], str] = field(default_factory=dict)
+    # (scene, case) -> seconds the first render took (the second may hit warm caches)
+    times: dict[tuple[str, str], float] = field(default_factory=dict)
 
 
 def make_engine(backend: str, *, gl_context: str = "auto", vk_device: str | None = None) -> Engine:
@@ -197,6 +201,7 @@ def _child(
     frames: dict[tuple[str, str], Any] = {}
     errors: dict[tuple[str, str], str] = {}
     skipped: dict[tuple[str, str], str] = {}
+    times: dict[tuple[str, str], float] = {}
     for name, job in jobs.items():
         for case, dialect in CASES[backend]:
             why = missing_dialect(job, dialect)
@@ -205,14 +210,16 @@ def _child(
                 continue
             try:
                 todo = case_job(backend, job, dialect)
+                t0 = time.perf_counter()
                 first = engine.render_passes(todo).rgba
+                times[(name, case)] = time.perf_counter() - t0
                 second = engine.render_passes(todo).rgba
                 frames[(name, case)] = (first, second)
             except Exception as exc:
                 lines = traceback.format_exception_only(type(exc), exc)
                 errors[(name, case)] = "".join(lines).strip()
     engine.close()
-    conn.send(("ok", info, frames, errors, skipped))
+    conn.send(("ok", info, frames, errors, skipped, times))
 
 
 def start(
@@ -262,7 +269,7 @@ def collect(backend: str, proc: Any, conn: Any, timeout: float = TIMEOUT_S) -> B
     if message[0] == "unavailable":
         run.unavailable = message[1]
     else:
-        _, run.info, run.frames, run.errors, run.skipped = message
+        _, run.info, run.frames, run.errors, run.skipped, run.times = message
     return run
 
 

@@ -26,7 +26,8 @@ from toolchain.diagnostics import Coord, Diagnostic, EnvironmentProblem, Lantern
 from toolchain.engines.base import RenderPass
 from toolchain.engines.ref.hlsl import interpreter
 from toolchain.frontend.source import display_path
-from toolchain.report.images import png_bytes
+from toolchain.report.images import heatmap, png_bytes
+from toolchain.report.page import link, suspect_reference, uncovered
 from toolchain.report.states import state_rows
 from toolchain.report.writer import page_from, write_report
 from toolchain.scenes.loader import BLOOM_EFFECT, Scene, load_scenes, scene_files
@@ -67,14 +68,19 @@ def select_scenes(args: ValidateOptions, config: Config) -> list[Scene]:
 
 def _technique_line(path: Path, technique: str) -> int:
     """The line of ``technique <name>`` in an effect, so CI annotations land on the .fx."""
+    return _find_technique(path, technique) or 1
+
+
+def _find_technique(path: Path, technique: str) -> int | None:
+    """The line of ``technique <name>`` in a file, None when it is not there."""
     import re
 
     try:
         text = path.read_text(encoding="utf-8", errors="replace")
     except OSError:
-        return 1
+        return None
     m = re.search(rf"^[ \t]*technique[ \t]+{re.escape(technique)}\b", text, re.M | re.I)
-    return text.count("\n", 0, m.start()) + 1 if m else 1
+    return text.count("\n", 0, m.start()) + 1 if m else None
 
 
 def case_diagnostics(
@@ -388,6 +394,48 @@ def _coverage(scene: Scene, gen: Generated, effects: EffectSource) -> float:
     return float(frame.coverage.mean())
 
 
+def _difference_png(a: Any, b: Any) -> bytes:
+    """|a − b| of two backends' frames (the largest channel, in LSB) as a heatmap
+    scaled as the cases' difference images, so the two read alike."""
+    d = np.abs(a.astype(np.int16) - b.astype(np.int16)).max(axis=-1).astype(np.float64)
+    return png_bytes(heatmap(d, FULL_SCALE_LSB))
+
+
+def _drawn(scene: Scene) -> list[tuple[str, str]]:
+    """(effect, technique) of each technique a scene draws, its objects' then its
+    bloom chain's, each once."""
+    pairs = [(o.effect, o.technique) for o in scene.objects]
+    if scene.bloom is not None:
+        pairs += [(BLOOM_EFFECT, t) for t in BLOOM_TECHNIQUES]
+    return list(dict.fromkeys(pairs))
+
+
+def _sources(scene: Scene, root: Path, gen: Generated) -> list[tuple[str, str, Path, int]]:
+    """``_drawn`` with where each technique is written: the .fx (under ``root``) or,
+    when the technique is not in it, the first of its includes that has it."""
+    includes = {e.source: e.includes for e in gen.manifest.effects.values()}
+    out = []
+    for effect, technique in _drawn(scene):
+        for path in [root / effect, *(root / i for i in includes.get(effect, ()))]:
+            line = _find_technique(path, technique)
+            if line is not None:
+                out.append((effect, technique, path, line))
+                break
+        else:  # not found (a macro-made technique name): the effect's first line
+            out.append((effect, technique, root / effect, 1))
+    return out
+
+
+def _coverage_of(units: list[Unit], scenes: list[Scene]) -> dict[str, Any]:
+    """How many techniques the built effects have, and those no scene of this run draws
+    (a run of named scenes, or a project with ``auto_scenes = false``, leaves some)."""
+    drawn = {pair for s in scenes for pair in _drawn(s)}
+    built: list[tuple[str, str]] = []
+    for gen in {id(u[1]): u[1] for u in units}.values():
+        built += [(e.source, t.name) for e in gen.manifest.effects.values() for t in e.techniques]
+    return {"techniques": len(dict.fromkeys(built)), "uncovered": uncovered(built, drawn)}
+
+
 def _run_units(
     args: ValidateOptions,
     config: Config,
@@ -428,6 +476,7 @@ def _run_units(
     ref_engine = executor.make_engine("ref")
     ref_info = ref_engine.open()
     refs = {}
+    ref_times: dict[str, float] = {}
     edges = {}
     by_scene = {s.name: s for s in scenes}
     alternatives: dict[str, list[Any]] = {}
@@ -449,7 +498,9 @@ def _run_units(
         raster.PROGRESS = lambda text, name=name: executor.progress(f"reference {name}: {text}")
         interpreter.READS = set()  # the filtered reads' call sites, for the tap band
         try:
+            t0 = time.perf_counter()
             refs[name] = _reference(ref_engine, job, by_scene[name])
+            ref_times[name] = time.perf_counter() - t0
         except LanternError as exc:
             if not by_scene[name].auto:
                 raise
@@ -504,6 +555,9 @@ def _run_units(
     crosses: list[dict[str, Any]] = []
     images: dict[str, bytes] = {}
     page_scenes: list[dict[str, Any]] = []
+    doc_scenes: list[dict[str, Any]] = []
+    report_dir = (args.report or config.report).resolve()
+    bound = {u[0].name: u for u in units}
     for s in scenes:
         ref = refs.get(s.name)  # none: a scene without reference whose backends all failed
         if ref is not None:
@@ -573,6 +627,8 @@ def _run_units(
                                 "backends are judged against; nothing judged it"
                             ],
                         )
+                took = r.times.get(key)
+                entry["time_s"] = round(took, 3) if took is not None else None
                 executor.progress(
                     f"{s.name} {case}: {entry['status'].upper()}"
                     + (f" ({'; '.join(entry['reasons'])})" if entry["reasons"] else "")
@@ -589,8 +645,26 @@ def _run_units(
                         "b": "vk",
                         **cross(outputs[a], outputs["vk"], band, tol),
                     }
+                    if a == "gl330":
+                        x["image"] = f"images/{s.name}/gl330-vs-vk-diff.png"
+                        images[x["image"]] = _difference_png(outputs[a], outputs["vk"])
                     scene_cross.append(x)
                     crosses.append(x)
+        sources = _sources(s, bound[s.name][2].config.source, bound[s.name][1])
+        suspect = suspect_reference(scene_cases, scene_cross)
+        doc_scenes.append(
+            {
+                "scene": s.name,
+                "auto": s.auto,
+                "file": None if s.auto else display_path(s.path),
+                "sources": [
+                    {"effect": e, "technique": t, "path": display_path(p), "line": n}
+                    for e, t, p, n in sources
+                ],
+                "reference_time_s": round(ref_times[s.name], 3) if s.name in ref_times else None,
+                "reference_suspect": suspect,
+            }
+        )
         page_scenes.append(
             {
                 "name": s.name,
@@ -616,6 +690,12 @@ def _run_units(
                 "scene_text": s.text if s.auto else None,
                 "cases": scene_cases,
                 "cross": scene_cross,
+                # links from the report folder to the .fx technique lines and the scene file
+                "sources": [{"technique": t, **link(p, report_dir, n)} for _, t, p, n in sources],
+                "file": None if s.auto else link(s.path, report_dir),
+                "reference_time_s": ref_times.get(s.name),
+                "suspect": suspect,
+                "cross_image": next((x["image"] for x in scene_cross if "image" in x), None),
             }
         )
     devices: dict[str, Any] = {}
@@ -643,9 +723,10 @@ def _run_units(
         "summary": summary,
         "cases": cases,
         "cross": crosses,
+        "scenes": doc_scenes,
+        "coverage": _coverage_of(units, scenes),
     }
     page = page_from(doc, page_scenes, FULL_SCALE_LSB, tol.describe())
-    report_dir = (args.report or config.report).resolve()
     write_report(report_dir, doc, page, images)
     elapsed = time.monotonic() - started
     executor.progress(
