@@ -43,3 +43,25 @@ def test_judge_fails_a_seam_mistake_outside_the_band() -> None:
         ref, ids, (0.0, 0.0, 0.0, 0.0), bad, bad.copy(), triangles=np.array([[0, 1, 2], [0, 2, 3]])
     )
     assert j.status == "fail"
+
+
+def _neighbourhood_by_stack(a: np.ndarray, reduce: str) -> np.ndarray:
+    """The 3×3 max/min written the plain way: reduce nine shifted copies."""
+    p = np.pad(a, [(1, 1), (1, 1)] + [(0, 0)] * (a.ndim - 2), mode="edge")
+    h, w = a.shape[:2]
+    stack = [p[dy : dy + h, dx : dx + w] for dy in range(3) for dx in range(3)]
+    return np.max(stack, axis=0) if reduce == "max" else np.min(stack, axis=0)
+
+
+def test_separable_neighbourhood_equals_the_plain_one() -> None:
+    from toolchain.compare.judge import _neighbourhood
+
+    rng = np.random.default_rng(3)
+    for shape in [(1, 1), (1, 7), (5, 1), (9, 13), (12, 10, 4)]:
+        a = rng.random(shape) * 255
+        a.flat[rng.integers(a.size)] = np.nan  # NaN spreads the same way in both
+        for reduce in ("max", "min"):
+            got, want = _neighbourhood(a, reduce), _neighbourhood_by_stack(a, reduce)
+            assert np.array_equal(got, want, equal_nan=True), (shape, reduce)
+    ids = rng.integers(-1, 40, (17, 23))
+    assert np.array_equal(_neighbourhood(ids, "max"), _neighbourhood_by_stack(ids, "max"))

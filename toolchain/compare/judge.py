@@ -34,12 +34,15 @@ class Judgement:
 
 
 def _neighbourhood(a: npt.NDArray[Any], reduce: str) -> npt.NDArray[Any]:
-    """3×3 max or min with edge replication, per channel if 3-D."""
+    """3×3 max or min with edge replication, per channel if 3-D.  Separable: a
+    pass along each row, then one down each column (exact, and a fraction of the
+    time of reducing a stack of nine shifted copies)."""
+    op = np.maximum if reduce == "max" else np.minimum
     pad = [(1, 1), (1, 1)] + [(0, 0)] * (a.ndim - 2)
     p = np.pad(a, pad, mode="edge")
     h, w = a.shape[:2]
-    stack = [p[dy : dy + h, dx : dx + w] for dy in range(3) for dx in range(3)]
-    out: npt.NDArray[Any] = np.max(stack, axis=0) if reduce == "max" else np.min(stack, axis=0)
+    rows = op(op(p[:, :w], p[:, 1 : w + 1]), p[:, 2 : w + 2])
+    out: npt.NDArray[Any] = op(op(rows[:h], rows[1 : h + 1]), rows[2 : h + 2])
     return out
 
 
@@ -86,10 +89,18 @@ def edge_band(
 
 
 def tolerance_map(
-    ref8: F64, tol: Tolerance, sub_texel_bits: int | None = None, chain_gain: float = 0.0
+    ref8: F64,
+    tol: Tolerance,
+    sub_texel_bits: int | None = None,
+    chain_gain: float = 0.0,
+    around: tuple[F64, F64] | None = None,
 ) -> F64:
+    """T per pixel and channel; ``around`` is ref8's 3×3 (max, min) when the caller has it."""
     bits = sub_texel_bits if sub_texel_bits is not None else tol.sub_texel_bits
-    contrast = _neighbourhood(ref8, "max") - _neighbourhood(ref8, "min")
+    hi, lo = (
+        around if around is not None else (_neighbourhood(ref8, "max"), _neighbourhood(ref8, "min"))
+    )
+    contrast = hi - lo
     extra = tol.pass_lsb * chain_gain
     t = tol.base_lsb + extra + contrast * (2.0**-bits) * tol.texel_gain
     return np.asarray(np.minimum(tol.cap_lsb + extra, t))
@@ -155,7 +166,8 @@ def judge(
     ref8 = reference_u8_float(ref)
     o = out.astype(np.float64)
     err = np.abs(o - ref8)
-    t_map = tolerance_map(ref8, tol, sub_texel_bits, chain_gain)
+    ref_hi, ref_lo = _neighbourhood(ref8, "max"), _neighbourhood(ref8, "min")
+    t_map = tolerance_map(ref8, tol, sub_texel_bits, chain_gain, (ref_hi, ref_lo))
     unstable = np.zeros(ref8.shape[:2], dtype=bool)
     for alt in alternatives or []:
         alt8 = reference_u8_float(alt)
@@ -175,8 +187,9 @@ def judge(
     interior = ~band
     over_interior = np.any(err > t_map, axis=-1) & interior
     # In the band: admissible if within T of any reference value around it.
-    lo = _neighbourhood(ref8, "min") - _neighbourhood(t_map, "max")
-    hi = _neighbourhood(ref8, "max") + _neighbourhood(t_map, "max")
+    t_hi = _neighbourhood(t_map, "max")
+    lo = ref_lo - t_hi
+    hi = ref_hi + t_hi
     clear8 = np.clip(np.asarray(clear), 0, 1) * 255.0
     inside = np.all((o >= lo) & (o <= hi), axis=-1)
     is_clear = np.all(np.abs(o - clear8) <= t_map, axis=-1)

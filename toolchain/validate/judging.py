@@ -3,11 +3,15 @@
 FLIP and PNG encoding dominate a run's judging time, so the cases are judged
 in parallel: the parent sets ``_CONTEXT`` (the references, the frames, the
 tolerance), forks the workers, which read it, and clears it afterwards.  A
-task is one backend case of one scene.
+task is one backend case of one scene; cases of a scene whose frames are the
+same bytes are judged once (the default suite renders 42 distinct pictures in
+108 cases), and each case gets that verdict under its own image names.
 """
 
 from __future__ import annotations
 
+import copy
+import hashlib
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -73,7 +77,16 @@ def triangles(job: list[RenderPass]) -> npt.NDArray[np.int64]:
     return np.concatenate(out) if out else np.zeros((0, 3), dtype=np.int64)
 
 
-def _judge_one(index: int) -> Verdict:
+@dataclass(frozen=True)
+class _Judged:
+    """One judgement with its pictures, before it is named for a case."""
+
+    update: dict[str, Any]  # status, reasons, metrics
+    pngs: dict[str, bytes]  # "frame", "diff", "mask"
+    band: npt.NDArray[np.bool_]
+
+
+def _judge_one(index: int) -> _Judged:
     c = _CONTEXT
     assert c is not None, "judging context not set"
     task = c.tasks[index]
@@ -94,11 +107,10 @@ def _judge_one(index: int) -> Verdict:
         alternatives=c.alternatives.get(s.name),
         bands=c.bands.get(s.name),
     )
-    base = f"images/{s.name}/{task.case}"
-    images = {
-        f"{base}.png": png_bytes(first),
-        f"{base}-diff.png": png_bytes(heatmap(j.diff, FULL_SCALE_LSB)),
-        f"{base}-mask.png": png_bytes(error_mask(j.over, j.band, ref.coverage)),
+    pngs = {
+        "frame": png_bytes(first),
+        "diff": png_bytes(heatmap(j.diff, FULL_SCALE_LSB)),
+        "mask": png_bytes(error_mask(j.over, j.band, ref.coverage)),
     }
     update = {
         "status": j.status,
@@ -106,9 +118,26 @@ def _judge_one(index: int) -> Verdict:
         "metrics": j.metrics,
         "max_abs_error": j.metrics["max_abs_error"],
         "mean_abs_error": j.metrics["mean_abs_error"],
-        "images": {"frame": f"{base}.png", "diff": f"{base}-diff.png", "mask": f"{base}-mask.png"},
     }
-    return Verdict(update, images, j.band)
+    return _Judged(update, pngs, j.band)
+
+
+def _verdict(task: JudgeTask, judged: _Judged) -> Verdict:
+    base = f"images/{task.scene.name}/{task.case}"
+    names = {"frame": f"{base}.png", "diff": f"{base}-diff.png", "mask": f"{base}-mask.png"}
+    update = {**copy.deepcopy(judged.update), "images": names}
+    return Verdict(update, {names[k]: data for k, data in judged.pngs.items()}, judged.band)
+
+
+def _same_inputs(task: JudgeTask) -> tuple[object, ...]:
+    """What a judgement depends on besides its scene's shared inputs: cases of one
+    scene whose two frames are the same bytes (backends often render identical
+    pictures: gl330 and gl120, vk and vk450) get one judgement."""
+    digests = tuple(
+        None if f is None else (f.shape, str(f.dtype), hashlib.sha256(f.tobytes()).digest())
+        for f in task.frames
+    )
+    return (task.scene.name, task.sub_texel_bits, digests)
 
 
 def judge_all(context: Judging) -> dict[tuple[str, str], Verdict]:
@@ -121,18 +150,25 @@ def judge_all(context: Judging) -> dict[tuple[str, str], Verdict]:
 
     global _CONTEXT
     _CONTEXT = context
-    n = len(context.tasks)
+    first_of: dict[tuple[object, ...], int] = {}
+    for i, t in enumerate(context.tasks):
+        first_of.setdefault(_same_inputs(t), i)
+    unique = sorted(set(first_of.values()))
     try:
-        workers = min(n, os.cpu_count() or 1)
+        workers = min(len(unique), os.cpu_count() or 1)
         if workers <= 1:
-            results = [_judge_one(i) for i in range(n)]
+            results = [_judge_one(i) for i in unique]
         else:
             with ProcessPoolExecutor(
                 max_workers=workers,
                 mp_context=mp.get_context("fork"),
                 initializer=executor.ignore_interrupts,
             ) as pool:
-                results = list(pool.map(_judge_one, range(n)))
+                results = list(pool.map(_judge_one, unique))
     finally:
         _CONTEXT = None
-    return {(t.scene.name, t.case): v for t, v in zip(context.tasks, results, strict=True)}
+    judged = dict(zip(unique, results, strict=True))
+    return {
+        (t.scene.name, t.case): _verdict(t, judged[first_of[_same_inputs(t)]])
+        for t in context.tasks
+    }
