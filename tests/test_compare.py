@@ -65,3 +65,23 @@ def test_separable_neighbourhood_equals_the_plain_one() -> None:
             assert np.array_equal(got, want, equal_nan=True), (shape, reduce)
     ids = rng.integers(-1, 40, (17, 23))
     assert np.array_equal(_neighbourhood(ids, "max"), _neighbourhood_by_stack(ids, "max"))
+
+
+def _soft_disc(shift: int = 0) -> np.ndarray:
+    """A disc of fading alpha blended over black, as a float reference picture."""
+    y, x = np.mgrid[0:32, 0:32]
+    a = np.clip(1.0 - np.hypot(x - 16 - shift, y - 16) / 9.0, 0.0, 1.0)
+    return np.stack([a, a * 0.5, a * 0.25, np.ones_like(a)], axis=-1)
+
+
+def test_registration_reads_the_pictures_not_the_quads_coverage() -> None:
+    ref = _soft_disc()
+    quad = np.zeros((32, 32), dtype=np.int32)  # the sprite's two triangles cover everything
+    quad[np.tri(32, dtype=bool)] = 1
+    out = np.round(ref * 255).astype(np.uint8)
+    same = judge(ref, quad, (0, 0, 0, 1), out, out)
+    assert same.status == "pass" and same.metrics["coverage_iou"] == 1.0
+    moved = np.round(_soft_disc(shift=1) * 255).astype(np.uint8)
+    shifted = judge(ref, quad, (0, 0, 0, 1), moved, moved)
+    assert shifted.status == "fail"
+    assert any("register" in r for r in shifted.reasons), shifted.reasons

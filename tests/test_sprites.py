@@ -70,3 +70,26 @@ def test_overlapping_blended_sprites_pass_on_every_backend(tmp_path: Path) -> No
     assert proc.returncode == 0, proc.stderr
     for case in ("gl330", "gl120", "vk", "vk450"):
         assert f"two-sprites {case}: PASS" in proc.stderr
+
+
+def test_automatic_scenes_of_blended_sprites_register(tmp_path: Path) -> None:
+    """sprites.fx's techniques alone over the clear colour: a soft disc whose alpha
+    fades to zero covers its whole quad but shows only the disc. The registration
+    compares what the pictures show (it compared the quad's coverage with the
+    backend's disc and failed every blended technique at IoU 0.16)."""
+    import json
+
+    from tests.conftest import REPO
+
+    report = tmp_path / "r"
+    proc = run_lantern(
+        "validate", "--effect", str(REPO / "hlsl" / "sprites.fx"), "--backends", "gl,vk",
+        "--report", str(report), cwd=tmp_path,
+    )  # fmt: skip
+    assert proc.returncode == 0, proc.stderr
+    cases = json.loads((report / "report.json").read_text())["cases"]
+    blended = [c for c in cases if c["scene"] in ("sprites/AlphaBlended", "sprites/Additive")]
+    assert len(blended) == 8 and {c["status"] for c in blended} == {
+        "pass"
+    }  # 2 x gl330 gl120 vk vk450
+    assert all(c["metrics"]["coverage_iou"] >= 0.98 for c in blended)

@@ -106,7 +106,9 @@ def tolerance_map(
     return np.asarray(np.minimum(tol.cap_lsb + extra, t))
 
 
-def coverage_of(frame: npt.NDArray[np.uint8], clear: tuple[float, ...]) -> npt.NDArray[np.bool_]:
+def coverage_of(frame: npt.NDArray[Any], clear: tuple[float, ...]) -> npt.NDArray[np.bool_]:
+    """Pixels of a picture (UNORM8 values, integer or the reference's float) that
+    differ from the clear colour by more than half a step."""
     clear8 = np.round(np.clip(np.asarray(clear), 0, 1) * 255.0)
     return np.asarray(np.any(np.abs(frame.astype(np.float64) - clear8) > 0.5, axis=-1))
 
@@ -197,7 +199,8 @@ def judge(
     diff = err.max(axis=-1)
     covered = primitive >= 0
     n_cov = int(covered.sum())
-    iou, shift = registration(covered, coverage_of(out, clear))
+    # what the reference picture shows against what the backend's does (tolerance.py)
+    iou, shift = registration(coverage_of(ref8, clear), coverage_of(out, clear))
     mse = float((err**2).mean())
     n_over = int(over_interior.sum())
     n_band_bad = int(bad_band.sum())

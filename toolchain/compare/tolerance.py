@@ -33,7 +33,10 @@ neighbouring reference value is admissible (within T of any reference value
 in the neighbourhood, background included).  So that a half-pixel shift or a
 flip cannot hide in that band, the coverage masks must also register:
 intersection over union ≥ ``min_iou`` and centroid shift ≤
-``max_centroid_shift`` pixels.
+``max_centroid_shift`` pixels.  Both masks are read from pictures (the
+pixels that differ from the clear colour), the reference's as the backend's:
+a blended sprite whose alpha fades to zero covers its whole quad but shows
+only its disc, and the primitive map would count the invisible rest.
 
 Unstable pixels (automatic reference only): a shader with a discontinuity
 (point sampling at a texel border, ``step``, a threshold, a ``clip`` edge)
