@@ -85,3 +85,31 @@ def test_registration_reads_the_pictures_not_the_quads_coverage() -> None:
     shifted = judge(ref, quad, (0, 0, 0, 1), moved, moved)
     assert shifted.status == "fail"
     assert any("register" in r for r in shifted.reasons), shifted.reasons
+
+
+def test_an_unstable_band_pixel_may_show_the_stability_runs_value() -> None:
+    """A point-sampled texel border on a primitive edge: under a 1/256 px shift the
+    pixel flips to the next texel (an unstable pixel). In the edge band it may show
+    what the stability run's reference shows around it, as it may outside."""
+    ids = _quad_ids(8, 8)
+    ref = np.zeros((8, 8, 4))
+    ref[..., 3] = 1.0
+    ref[ids >= 0, 0] = 0.2
+    alt = ref.copy()
+    alt[3, 3, 0] = 0.7  # the stability run's value at a band pixel on the diagonal
+    out = np.round(ref * 255).astype(np.uint8)
+    out[3, 3, 0] = round(0.7 * 255)
+    band = edge_band(ids)
+    assert band[3, 3]
+    alone = judge(ref, ids, (0, 0, 0, 1), out, out)
+    assert alone.metrics["band_pixels_inadmissible"] == 1  # without the stability run: wrong
+    stable = judge(ref, ids, (0, 0, 0, 1), out, out, alternatives=[alt])
+    assert stable.metrics["band_pixels_inadmissible"] == 0
+    other = out.copy()
+    other[3, 3, 0] = 255  # beyond every value either reference shows around it
+    assert (
+        judge(ref, ids, (0, 0, 0, 1), other, other, alternatives=[alt]).metrics[
+            "band_pixels_inadmissible"
+        ]
+        == 1
+    )

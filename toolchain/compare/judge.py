@@ -171,11 +171,13 @@ def judge(
     ref_hi, ref_lo = _neighbourhood(ref8, "max"), _neighbourhood(ref8, "min")
     t_map = tolerance_map(ref8, tol, sub_texel_bits, chain_gain, (ref_hi, ref_lo))
     unstable = np.zeros(ref8.shape[:2], dtype=bool)
+    alts8 = []
     for alt in alternatives or []:
         alt8 = reference_u8_float(alt)
         moved = np.any(np.abs(alt8 - ref8) > tol.unstable_lsb, axis=-1)
         unstable |= moved
         err = np.where(moved[..., None], np.minimum(err, np.abs(o - alt8)), err)
+        alts8.append((alt8, moved))
     lod_band = np.zeros(ref8.shape[:2], dtype=bool)
     if bands:
         lo, hi = ref8, ref8
@@ -194,6 +196,17 @@ def judge(
     hi = ref_hi + t_hi
     clear8 = np.clip(np.asarray(clear), 0, 1) * 255.0
     inside = np.all((o >= lo) & (o <= hi), axis=-1)
+    # An unstable pixel in the band may show what a stability run's reference shows
+    # around it, as it may outside the band (err above).
+    for alt8, moved in alts8:
+        near = _neighbourhood(moved, "max")
+        if near.any():
+            alt_in = np.all(
+                (o >= _neighbourhood(alt8, "min") - t_hi)
+                & (o <= _neighbourhood(alt8, "max") + t_hi),
+                axis=-1,
+            )
+            inside |= near & alt_in
     is_clear = np.all(np.abs(o - clear8) <= t_map, axis=-1)
     bad_band = band & ~(inside | is_clear)
     diff = err.max(axis=-1)

@@ -48,8 +48,10 @@ alone, since a pixel centre exactly on a texel border may round one way in x
 and the other in y, as GL's bottom-up frame does); where one of those
 references differs from the float64 one by more than ``unstable_lsb`` (half
 an LSB: float32 rounding alone moves a stable pixel by hundredths), the pixel
-is unstable and a backend value within T of any of them passes.  The count is
-reported (``unstable_pixels``); elsewhere nothing is loosened.
+is unstable and a backend value within T of any of them passes; in the edge
+band, a pixel next to an unstable one may also take any value the stability
+run's reference shows around it (a texel border meeting a silhouette).  The
+count is reported (``unstable_pixels``); elsewhere nothing is loosened.
 
 The LOD band (textures whose sampling depends on the LOD: a mip chain, or
 different min and mag filters; engines/mips.py): GPUs compute the LOD their
