@@ -291,6 +291,8 @@ def test_junit_and_report_times() -> None:
     times = [float(tc.attrib["time"]) for tc in suite.iter("testcase")]
     assert times[:2] == [0.0, 0.012]
     assert float(suite.attrib["time"]) == pytest.approx(sum(times), abs=1e-3)
+    # the numbers in the messages read like the page: no Python repr
+    assert not REPR.search(junit(doc).decode()), junit(doc).decode()
 
 
 def test_autoescaped_with_filters() -> None:

@@ -42,7 +42,7 @@ from xml.etree import ElementTree as ET
 
 import jinja2
 
-from toolchain.report.page import FILTERS, SUSPECT, worst
+from toolchain.report.page import FILTERS, SUSPECT, show, worst
 from toolchain.report.states import COLUMNS as STATE_COLUMNS
 
 
@@ -62,8 +62,6 @@ def _env() -> jinja2.Environment:
 
 def _no_repr(value: Any) -> Any:
     """The last guard for a value printed without a filter: None/booleans as words."""
-    from toolchain.report.page import show
-
     return show(value) if value is None or isinstance(value, bool) else value
 
 
@@ -117,10 +115,13 @@ def junit(doc: dict[str, Any]) -> bytes:
             time=f"{c.get('time_s') or 0.0:.3f}",
         )
         m = c.get("metrics", {})
-        numbers = (
-            f"max_abs_error={c['max_abs_error']} LSB, interior={m.get('max_abs_error_interior')}, "
-            f"mean={c['mean_abs_error']}, pixels_over_tolerance={m.get('pixels_over_tolerance')}, "
-            f"iou={m.get('coverage_iou')}, centroid_shift={m.get('centroid_shift_px')} px"
+        numbers = (  # show(): "—" for a number the case does not have, never "None"
+            f"max_abs_error={show(c['max_abs_error'])} LSB, "
+            f"interior={show(m.get('max_abs_error_interior'))} LSB, "
+            f"mean={show(c['mean_abs_error'])} LSB, "
+            f"pixels_over_tolerance={show(m.get('pixels_over_tolerance'))}, "
+            f"iou={show(m.get('coverage_iou'))}, "
+            f"centroid_shift={show(m.get('centroid_shift_px'))} px"
         )
         if c["status"] == "fail":
             el = ET.SubElement(tc, "failure", message=f"{'; '.join(c['reasons'])} ({numbers})")
