@@ -426,3 +426,33 @@ def test_an_effect_that_does_not_compile_gives_its_error_and_a_report(tmp_path: 
     assert proc.returncode == 1 and "Traceback" not in proc.stderr, proc.stderr
     assert 'e.fx:1:10: error: cannot find include file "nope.fxh" [FX1101]' in proc.stderr
     assert (tmp_path / "r" / "index.html").is_file()
+
+
+def test_an_interrupt_inside_a_weakref_callback_is_raised_just_after_it() -> None:
+    """Python only prints an exception raised in a weakref callback (garbage
+    collection) and goes on: the CLI's handler raises such an interrupt a moment
+    later, outside the callback, so Ctrl-C still ends the run without a traceback."""
+    import signal
+    import sys
+    import time
+
+    from toolchain import cli
+
+    namespace: dict[str, object] = {}
+    # a function whose frame says weakref.py, as a finaliser's does
+    exec(
+        compile(
+            "def remove(handler, sys):\n    handler(2, sys._getframe())\n", "weakref.py", "exec"
+        ),
+        namespace,
+    )
+    remove = namespace["remove"]
+    assert callable(remove)
+    with cli._interrupts():
+        assert signal.getsignal(signal.SIGINT) is cli._on_interrupt
+        remove(cli._on_interrupt, sys)  # deferred: no exception inside the callback
+        with pytest.raises(KeyboardInterrupt):
+            time.sleep(2)  # the interrupt arrives 10 ms later
+        with pytest.raises(KeyboardInterrupt):
+            cli._on_interrupt(signal.SIGINT, sys._getframe())  # elsewhere: at once
+    assert signal.getsignal(signal.SIGINT) is not cli._on_interrupt  # restored

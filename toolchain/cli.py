@@ -9,9 +9,14 @@ need them, so ``lantern check`` starts fast.
 from __future__ import annotations
 
 import argparse
+import signal
 import sys
+import threading
+from collections.abc import Iterator
+from contextlib import contextmanager
 from dataclasses import replace
 from pathlib import Path
+from types import FrameType
 from typing import NoReturn
 
 from toolchain import __version__
@@ -137,10 +142,39 @@ def make_parser() -> argparse.ArgumentParser:
     return parser
 
 
+def _on_interrupt(signum: int, frame: FrameType | None) -> None:
+    """Ctrl-C as KeyboardInterrupt, but not inside a weakref callback: Python runs
+    those during garbage collection, only prints an exception raised there
+    ("Exception ignored in ... weakref.py", a traceback on the terminal) and goes
+    on. Such an interrupt is raised 10 ms later, outside it (SIGALRM)."""
+    if frame is not None and Path(frame.f_code.co_filename).name in _FINALIZERS:
+        signal.setitimer(signal.ITIMER_REAL, 0.01)
+        return
+    raise KeyboardInterrupt
+
+
+_FINALIZERS = ("weakref.py", "_weakrefset.py")
+
+
+@contextmanager
+def _interrupts() -> Iterator[None]:
+    if threading.current_thread() is not threading.main_thread():
+        yield  # signal handlers belong to the main thread
+        return
+    before = {s: signal.signal(s, _on_interrupt) for s in (signal.SIGINT, signal.SIGALRM)}
+    try:
+        yield
+    finally:
+        signal.setitimer(signal.ITIMER_REAL, 0)
+        for s, handler in before.items():
+            signal.signal(s, handler)
+
+
 def main(argv: list[str] | None = None) -> int:
     args = make_parser().parse_args(argv)
     try:
-        return _dispatch(args)
+        with _interrupts():
+            return _dispatch(args)
     except LanternError as exc:
         emit(exc.diagnostics, getattr(args, "format", "text"), getattr(args, "sarif", None))
         return 1
