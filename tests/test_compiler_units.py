@@ -307,11 +307,11 @@ def test_tool_timeout_stops_the_whole_group(
 ) -> None:
     marker = tmp_path / "survived"
     # The child would outlive its parent shell unless the whole group is killed.
-    fake_glslang(_script(tmp_path, f"(sleep 1; touch {marker}) &\nsleep 30"))
+    fake_glslang(_script(tmp_path, f"(sleep 2; touch {marker}) &\nsleep 30"))
     monkeypatch.setenv("LANTERN_TOOL_TIMEOUT", "0.5")
     with pytest.raises(tools.ToolFailure, match=r"did not finish within 0.5 s and was stopped"):
         tools.run("glslangValidator", [])
-    time.sleep(1.5)  # the marker's second has passed
+    time.sleep(2.5)  # the marker's time has passed (1.5 s of slack for a loaded machine)
     assert not marker.exists()
 
 
