@@ -574,9 +574,22 @@ def test_sampler_states(corpus: CorpusBuild) -> None:
     lookup = samplers["lookupSampler"]["states"]
     assert (lookup["min_filter"], lookup["mag_filter"], lookup["mip_filter"]) == ("point",) * 3
     assert lookup["address_u"] == "mirror_once"
+    assert samplers["environmentSampler"]["binding"] == 4
+    assert samplers["detailSampler"]["binding"] == 3
+    # GLSL 330 carries no layout(binding) (compile/dialects.py): the units are the manifest's
     glsl = corpus.text("samplers/Sampled/P0/frag.330.glsl")
-    assert "layout(binding = 4) uniform samplerCube environmentSampler;" in glsl
-    assert "layout(binding = 3) uniform sampler2D detailSampler;" in glsl
+    assert "uniform samplerCube environmentSampler;" in glsl
+    assert "uniform sampler2D detailSampler;" in glsl
+
+
+def test_desktop_glsl_below_420_has_no_binding_qualifiers(corpus: CorpusBuild) -> None:
+    """macOS's OpenGL 4.1 has no GL_ARB_shading_language_420pack and rejects
+    layout(binding) in GLSL 330 / 120: no such file may carry one."""
+    files = [rel for rel in corpus.files if rel.endswith((".330.glsl", ".120.glsl"))]
+    assert len(files) > 50
+    for rel in files:
+        text = corpus.text(rel)
+        assert "binding" not in text and "420pack" not in text, rel
 
 
 def test_explicit_registers(corpus: CorpusBuild) -> None:

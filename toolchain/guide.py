@@ -53,11 +53,10 @@ def _uniforms_row(d: Dialect) -> str:
         )
     if _vulkan(d):
         return "std140 block `Globals`, `set = 0, binding = 0`"
+    why = "ES 3.0 has none" if d.es else "GL 3.3 and macOS's GL 4.1 have none"
     return (
-        "std140 block `Globals`: bind it to binding point 0 with `glUniformBlockBinding` "
-        "(`layout(binding)` needs GL 4.2 or GL_ARB_shading_language_420pack)"
-        if not d.es
-        else "std140 block `Globals`: bind it with `glUniformBlockBinding` (no `layout(binding)` in ES 3.0)"
+        f"std140 block `Globals`, no `layout(binding)` in the file ({why}): bind it to a "
+        "binding point with `glUniformBlockBinding`"
     )
 
 

@@ -51,11 +51,22 @@ class Dialect:
         return "GL_ARB_shader_texture_lod" if not self.es and self.version < 130 else None
 
 
+# SPIRV-Cross gives GLSL below 4.20 layout(binding) qualifiers behind an
+# #extension GL_ARB_shading_language_420pack it only enables where the driver has
+# it; macOS's OpenGL 4.1 does not, and rejects such a file ("Unknown identifier
+# 'binding' in layout").  --no-420pack-extension leaves the qualifiers out: the
+# application binds the block and the samplers itself (lantern guide says how,
+# and the gl engine always did).
+_NO_420PACK = "--no-420pack-extension"
+
 _LIST = [
-    Dialect("330", "GLSL 330 core", 330, False, ("--version", "330", "--no-es", "--fixup-clipspace")),
+    Dialect(
+        "330", "GLSL 330 core", 330, False,
+        ("--version", "330", "--no-es", "--fixup-clipspace", _NO_420PACK),
+    ),
     Dialect(
         "120", "GLSL 120", 120, False,
-        ("--version", "120", "--no-es", "--flatten-ubo", "--fixup-clipspace"),
+        ("--version", "120", "--no-es", "--flatten-ubo", "--fixup-clipspace", _NO_420PACK),
     ),
     Dialect(
         "100es", "GLSL ES 100", 100, True,

@@ -788,8 +788,8 @@ class GLEngine:
     def _uniforms(ctx: Any, program: Any, blob: bytes, owned: list[Any]) -> None:
         member = program.get("Globals", None)
         if isinstance(member, moderngl.UniformBlock):
-            # GLSL 330: a std140 block.  The binding is set explicitly, not
-            # trusted to layout(binding=) (GL 4.2 / ARB_shading_language_420pack).
+            # GLSL 330 / ES 300: a std140 block, bound here: the files carry no
+            # layout(binding) (compile/dialects.py).
             size = max(int(member.size), len(blob))
             size = -(-size // 16) * 16
             ubo = ctx.buffer(blob.ljust(size, b"\0"))

@@ -1,9 +1,6 @@
 #version 330
-#ifdef GL_ARB_shading_language_420pack
-#extension GL_ARB_shading_language_420pack : require
-#endif
 
-layout(binding = 0, std140) uniform Globals
+layout(std140) uniform Globals
 {
     float bloomThreshold;
     vec2 sampleOffsets[15];
@@ -14,7 +11,7 @@ layout(binding = 0, std140) uniform Globals
     float baseSaturation;
 } globals;
 
-layout(binding = 3) uniform sampler2D sourceSampler;
+uniform sampler2D sourceSampler;
 
 in vec2 v_TEXCOORD0;
 layout(location = 0) out vec4 o_COLOR0;

@@ -1,7 +1,4 @@
 #version 330
-#ifdef GL_ARB_shading_language_420pack
-#extension GL_ARB_shading_language_420pack : require
-#endif
 
 layout(location = 0) in vec3 a_POSITION0;
 layout(location = 8) in vec2 a_TEXCOORD0;

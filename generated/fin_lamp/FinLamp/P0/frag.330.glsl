@@ -1,9 +1,6 @@
 #version 330
-#ifdef GL_ARB_shading_language_420pack
-#extension GL_ARB_shading_language_420pack : require
-#endif
 
-layout(binding = 0, std140) uniform Globals
+layout(std140) uniform Globals
 {
     layout(row_major) mat4 world;
     layout(row_major) mat4 viewProjection;
@@ -19,7 +16,7 @@ layout(binding = 0, std140) uniform Globals
     vec4 lantern_pixel_offset;
 } globals;
 
-layout(binding = 1) uniform sampler2D smp0;
+uniform sampler2D smp0;
 
 in vec2 v_TEXCOORD0;
 in vec4 v_TEXCOORD1;

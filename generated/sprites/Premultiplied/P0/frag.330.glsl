@@ -1,9 +1,6 @@
 #version 330
-#ifdef GL_ARB_shading_language_420pack
-#extension GL_ARB_shading_language_420pack : require
-#endif
 
-layout(binding = 0, std140) uniform Globals
+layout(std140) uniform Globals
 {
     vec4 spriteColor;
     vec2 spriteCenter;
@@ -16,7 +13,7 @@ layout(binding = 0, std140) uniform Globals
     vec4 lantern_pixel_offset;
 } globals;
 
-layout(binding = 1) uniform sampler2D TextureSampler;
+uniform sampler2D TextureSampler;
 
 in vec4 v_COLOR0;
 in vec2 v_TEXCOORD0;

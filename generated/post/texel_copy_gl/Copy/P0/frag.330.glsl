@@ -1,9 +1,6 @@
 #version 330
-#ifdef GL_ARB_shading_language_420pack
-#extension GL_ARB_shading_language_420pack : require
-#endif
 
-layout(binding = 1) uniform sampler2D sourceSampler;
+uniform sampler2D sourceSampler;
 
 in vec2 v_TEXCOORD0;
 layout(location = 0) out vec4 o_COLOR0;

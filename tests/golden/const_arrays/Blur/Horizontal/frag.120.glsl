@@ -1,7 +1,4 @@
 #version 120
-#ifdef GL_ARB_shading_language_420pack
-#extension GL_ARB_shading_language_420pack : require
-#endif
 
 const vec2 _61[5] = vec2[](vec2(-2.0, 0.0), vec2(-1.0, 0.0), vec2(0.0), vec2(1.0, 0.0), vec2(2.0, 0.0));
 const float _80[5] = float[](0.0625, 0.25, 0.375, 0.25, 0.0625);

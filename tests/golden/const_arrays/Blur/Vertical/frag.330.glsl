@@ -1,7 +1,4 @@
 #version 330
-#ifdef GL_ARB_shading_language_420pack
-#extension GL_ARB_shading_language_420pack : require
-#endif
 #if defined(GL_EXT_control_flow_attributes)
 #extension GL_EXT_control_flow_attributes : require
 #define SPIRV_CROSS_FLATTEN [[flatten]]
@@ -18,13 +15,13 @@
 const vec2 _61[5] = vec2[](vec2(-2.0, 0.0), vec2(-1.0, 0.0), vec2(0.0), vec2(1.0, 0.0), vec2(2.0, 0.0));
 const float _81[5] = float[](0.0625, 0.25, 0.375, 0.25, 0.0625);
 
-layout(binding = 0, std140) uniform Globals
+layout(std140) uniform Globals
 {
     vec2 texelSize;
     vec4 lantern_pixel_offset;
 } globals;
 
-layout(binding = 1) uniform sampler2D sourceSampler;
+uniform sampler2D sourceSampler;
 
 in vec2 v_TEXCOORD0;
 layout(location = 0) out vec4 o_COLOR0;

@@ -1,7 +1,4 @@
 #version 330
-#ifdef GL_ARB_shading_language_420pack
-#extension GL_ARB_shading_language_420pack : require
-#endif
 
 in vec3 v_TEXCOORD3;
 in vec3 v_TEXCOORD4;

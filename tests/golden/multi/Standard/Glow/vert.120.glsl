@@ -1,7 +1,4 @@
 #version 120
-#ifdef GL_ARB_shading_language_420pack
-#extension GL_ARB_shading_language_420pack : require
-#endif
 
 uniform vec4 Globals[7];
 attribute vec4 a_POSITION0;

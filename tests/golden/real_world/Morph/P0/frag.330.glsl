@@ -1,9 +1,6 @@
 #version 330
-#ifdef GL_ARB_shading_language_420pack
-#extension GL_ARB_shading_language_420pack : require
-#endif
 
-layout(binding = 0, std140) uniform Globals
+layout(std140) uniform Globals
 {
     layout(row_major) mat4 WorldViewProj;
     vec3 lantern_Gains;
@@ -12,7 +9,7 @@ layout(binding = 0, std140) uniform Globals
     vec4 lantern_pixel_offset;
 } globals;
 
-layout(binding = 1) uniform sampler2D lantern_smooth;
+uniform sampler2D lantern_smooth;
 
 in vec3 v_NORMAL0;
 in vec4 v_TANGENT0;

@@ -1,9 +1,6 @@
 #version 330
-#ifdef GL_ARB_shading_language_420pack
-#extension GL_ARB_shading_language_420pack : require
-#endif
 
-layout(binding = 0, std140) uniform Globals
+layout(std140) uniform Globals
 {
     layout(row_major) mat4 worldViewProj;
     vec4 fogColor;
@@ -13,9 +10,9 @@ layout(binding = 0, std140) uniform Globals
     vec4 lantern_pixel_offset;
 } globals;
 
-layout(binding = 4) uniform sampler2D baseSampler;
-layout(binding = 2) uniform sampler2D maskSampler;
-layout(binding = 1) uniform sampler2D freeSampler;
+uniform sampler2D baseSampler;
+uniform sampler2D maskSampler;
+uniform sampler2D freeSampler;
 
 in vec2 v_TEXCOORD0;
 in float v_TEXCOORD1;

@@ -1,13 +1,10 @@
 #version 330
-#ifdef GL_ARB_shading_language_420pack
-#extension GL_ARB_shading_language_420pack : require
-#endif
 
-layout(binding = 2) uniform sampler2D diffuseSampler;
-layout(binding = 3) uniform sampler2D detailSampler;
-layout(binding = 1) uniform sampler2D normalSampler;
-layout(binding = 4) uniform samplerCube environmentSampler;
-layout(binding = 5) uniform sampler2D lookupSampler;
+uniform sampler2D diffuseSampler;
+uniform sampler2D detailSampler;
+uniform sampler2D normalSampler;
+uniform samplerCube environmentSampler;
+uniform sampler2D lookupSampler;
 
 in vec2 v_TEXCOORD0;
 in vec3 v_TEXCOORD1;

@@ -1,9 +1,6 @@
 #version 330
-#ifdef GL_ARB_shading_language_420pack
-#extension GL_ARB_shading_language_420pack : require
-#endif
 
-layout(binding = 0, std140) uniform Globals
+layout(std140) uniform Globals
 {
     vec2 scroll;
     vec4 lantern_pixel_offset;

@@ -1,9 +1,6 @@
 #version 330
-#ifdef GL_ARB_shading_language_420pack
-#extension GL_ARB_shading_language_420pack : require
-#endif
 
-layout(binding = 0, std140) uniform Globals
+layout(std140) uniform Globals
 {
     float Strength;
     float Fade;
@@ -11,7 +8,7 @@ layout(binding = 0, std140) uniform Globals
     vec4 lantern_pixel_offset;
 } globals;
 
-layout(binding = 1) uniform sampler2D OverlaySampler;
+uniform sampler2D OverlaySampler;
 
 in vec2 v_TEXCOORD0;
 layout(location = 0) out vec4 o_COLOR0;

@@ -1,9 +1,6 @@
 #version 330
-#ifdef GL_ARB_shading_language_420pack
-#extension GL_ARB_shading_language_420pack : require
-#endif
 
-layout(binding = 1) uniform sampler2D baseSampler;
+uniform sampler2D baseSampler;
 
 in vec4 v_COLOR0;
 in vec2 v_TEXCOORD0;

@@ -1,7 +1,4 @@
 #version 120
-#ifdef GL_ARB_shading_language_420pack
-#extension GL_ARB_shading_language_420pack : require
-#endif
 #extension GL_ARB_shader_texture_lod : require
 
 uniform float lantern_upper_left;

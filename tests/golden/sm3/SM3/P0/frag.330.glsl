@@ -1,11 +1,8 @@
 #version 330
-#ifdef GL_ARB_shading_language_420pack
-#extension GL_ARB_shading_language_420pack : require
-#endif
 
 uniform float lantern_upper_left;
 #define lantern_ddy(x) (dFdy(x) * (lantern_upper_left != 0.0 ? 1.0 : -1.0))
-layout(binding = 0, std140) uniform Globals
+layout(std140) uniform Globals
 {
     layout(row_major) mat4 worldViewProj;
     vec4 lightPositions[4];
@@ -15,7 +12,7 @@ layout(binding = 0, std140) uniform Globals
     vec4 lantern_pixel_offset;
 } globals;
 
-layout(binding = 1) uniform sampler2D heightSampler;
+uniform sampler2D heightSampler;
 
 in vec3 v_TEXCOORD0;
 in vec3 v_TEXCOORD1;

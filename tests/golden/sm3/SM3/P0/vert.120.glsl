@@ -1,8 +1,5 @@
 #version 120
 #extension GL_ARB_shader_texture_lod : enable
-#ifdef GL_ARB_shading_language_420pack
-#extension GL_ARB_shading_language_420pack : require
-#endif
 
 uniform vec4 Globals[14];
 uniform sampler2D heightSampler;

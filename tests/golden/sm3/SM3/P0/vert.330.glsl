@@ -1,9 +1,6 @@
 #version 330
-#ifdef GL_ARB_shading_language_420pack
-#extension GL_ARB_shading_language_420pack : require
-#endif
 
-layout(binding = 0, std140) uniform Globals
+layout(std140) uniform Globals
 {
     layout(row_major) mat4 worldViewProj;
     vec4 lightPositions[4];
@@ -13,7 +10,7 @@ layout(binding = 0, std140) uniform Globals
     vec4 lantern_pixel_offset;
 } globals;
 
-layout(binding = 1) uniform sampler2D heightSampler;
+uniform sampler2D heightSampler;
 
 layout(location = 0) in vec4 a_POSITION0;
 layout(location = 2) in vec3 a_NORMAL0;

@@ -1,7 +1,4 @@
 #version 330
-#ifdef GL_ARB_shading_language_420pack
-#extension GL_ARB_shading_language_420pack : require
-#endif
 
 struct Light
 {
@@ -13,7 +10,7 @@ struct Light
 const float _62[3] = float[](0.25, 0.5, 0.25);
 const vec3 _79[2] = vec3[](vec3(0.0), vec3(1.0, 0.0, 0.0));
 
-layout(binding = 0, std140) uniform Globals
+layout(std140) uniform Globals
 {
     Light Lights[2];
     Light Key;

@@ -1,7 +1,4 @@
 #version 330
-#ifdef GL_ARB_shading_language_420pack
-#extension GL_ARB_shading_language_420pack : require
-#endif
 
 struct Light
 {
@@ -10,7 +7,7 @@ struct Light
     vec4 Color;
 };
 
-layout(binding = 0, std140) uniform Globals
+layout(std140) uniform Globals
 {
     Light Lights[2];
     Light Key;

@@ -1,11 +1,8 @@
 #version 330
-#ifdef GL_ARB_shading_language_420pack
-#extension GL_ARB_shading_language_420pack : require
-#endif
 
 vec3 _201;
 
-layout(binding = 0, std140) uniform Globals
+layout(std140) uniform Globals
 {
     layout(row_major) mat4 worldViewProj;
     vec4 baseColor;
