@@ -298,12 +298,14 @@ def _register(offset: int, size: int) -> str:
 def _upload(u: model.Uniform) -> str:
     if u.builtin == "pixel_offset":
         return "(1/W, -1/H, 0, 0) per viewport"
-    if u.builtin == "sprite":
-        return "the sprite matrix"
-    if u.matrix_layout == "column_major":
-        return "M.T (columns)"
-    if u.matrix_layout == "row_major":
-        return "M (rows)"
+    layout = {"column_major": "M.T (columns)", "row_major": "M (rows)"}.get(u.matrix_layout or "")
+    if u.builtin == "sprite":  # scenes.xna.sprite_batch_matrix
+        return (
+            "SpriteBatch's M: CreateOrthographicOffCenter(0, W, H, 0, 0, -1), after a "
+            f"(-0.5, -0.5) translation with pixel offset d3d9; write {layout}"
+        )
+    if layout is not None:
+        return layout
     base = u.type.rstrip("0123456789x")
     if base in ("bool", "int", "uint", "half", "double", "min16float", "min16int"):
         return "as float32"
