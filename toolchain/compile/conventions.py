@@ -116,8 +116,9 @@ CONVENTIONS: dict[str, Any] = {
     "stages compute it from dFdy and a plain uniform float lantern_upper_left: leave it 0 "
     "when drawing with GL's default lower-left origin, set 1.0 when drawing with "
     "glClipControl(GL_UPPER_LEFT); SPIR-V and GLSL 450 need nothing",
-    "uniform_block": "one std140 block 'Globals' (instance 'globals') at set 0 binding 0 in "
-    "SPIR-V, GLSL 330, ES 300 and 450; GLSL 120 and ES 100 get the same bytes as "
+    "uniform_block": "one std140 block 'Globals' (instance 'globals'): at set 0 binding 0 in "
+    "SPIR-V and GLSL 450; GLSL 330 and ES 300 declare it without a binding (the application "
+    "binds it with glUniformBlockBinding); GLSL 120 and ES 100 get the same bytes as "
     "the register array 'uniform vec4 Globals[N]' (N = size / 16, like D3D9's c0..cN)",
     "sampler_binding": "1 + the D3D9 s-register, set 0; in GLSL the texture unit",
     # From translate.semantics' tables, so the manifest says what the wrapper does.
