@@ -1,4 +1,4 @@
 """lantern: keeps SM2.0 HLSL effects canonical, turns them into SPIR-V and
 GLSL, and proves the translation by rendering."""
 
-__version__ = "0.3.0"
+__version__ = "0.4.0"
