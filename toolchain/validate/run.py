@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import tempfile
 import time
-from dataclasses import replace
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
@@ -39,6 +39,7 @@ from toolchain.validate.draw import (
     load_generated,
     verify_hashes,
 )
+from toolchain.validate.executor import BackendRun
 from toolchain.validate.judging import FULL_SCALE_LSB, JudgeTask, Judging, judge_all
 from toolchain.validate.options import ValidateOptions
 from toolchain.validate.references import NONE, EffectSource
@@ -436,6 +437,136 @@ def _coverage_of(units: list[Unit], scenes: list[Scene]) -> dict[str, Any]:
     return {"techniques": len(dict.fromkeys(built)), "uncovered": uncovered(built, drawn)}
 
 
+@dataclass
+class _References:
+    """What the reference engine made for the scenes it judges, by scene name."""
+
+    refs: dict[str, Any] = field(default_factory=dict)  # the reference Frame
+    times: dict[str, float] = field(default_factory=dict)  # seconds it took
+    edges: dict[str, Any] = field(default_factory=dict)  # post-processed: the scene pass's
+    alternatives: dict[str, list[Any]] = field(default_factory=dict)  # the stability run
+    bands: dict[str, list[Any]] = field(default_factory=dict)  # the LOD and tap bands
+
+
+def _references(
+    ref_engine: Any,
+    jobs: dict[str, list[RenderPass]],
+    by_scene: dict[str, Scene],
+    cross_only: set[str],
+    broken: dict[str, list[str]],
+) -> _References:
+    """Render every judged scene's reference and its bands; an automatic scene whose
+    reference cannot be made joins ``broken`` (a scene file's error is raised)."""
+    from toolchain.engines.ref import raster
+
+    out = _References()
+    for name, job in jobs.items():
+        if name in cross_only:
+            continue
+        executor.progress(f"reference {name}")
+        raster.PROGRESS = lambda text, name=name: executor.progress(f"reference {name}: {text}")
+        interpreter.READS = set()  # the filtered reads' call sites, for the tap band
+        try:
+            t0 = time.perf_counter()
+            out.refs[name] = _reference(ref_engine, job, by_scene[name])
+            out.times[name] = time.perf_counter() - t0
+        except LanternError as exc:
+            if not by_scene[name].auto:
+                raise
+            broken[name] = [str(d) for d in exc.diagnostics]
+            continue
+        finally:
+            sites, interpreter.READS = interpreter.READS, None
+        if len(job) > 1:
+            # Post-processing: the final pass is one quad, so the edges that matter
+            # are the scene pass's; render it alone for its primitive map.
+            first = job[0]
+            alone = ref_engine.render_passes(
+                [RenderPass("frame", first.width, first.height, first.clear_color, first.draws)]
+            )
+            out.edges[name] = alone.primitive
+        stable = _stability(job, Tolerance().stability_shift_px)
+        if stable is not None:
+            executor.progress(f"reference {name}: stability run (float32, ±1/256 px in x and in y)")
+            out.alternatives[name] = stable
+        lod = _lod_band(job, Tolerance().lod_band)
+        if lod is not None:
+            executor.progress(f"reference {name}: LOD band (±{Tolerance().lod_band:g})")
+            out.bands[name] = lod
+        taps = _tap_band(job, out.refs[name].rgba, sites or set())
+        if taps is not None:
+            executor.progress(f"reference {name}: tap band ({len(sites or ())} filtered read(s))")
+            out.bands[name] = [*out.bands.get(name, []), *taps]
+    raster.PROGRESS = None
+    return out
+
+
+def _build_jobs(
+    units: list[Unit], reference: str | None
+) -> tuple[dict[str, list[RenderPass]], dict[str, list[str]]]:
+    """Each scene's render job; automatic scenes that cannot be made, with why (a
+    scene file's errors are raised together)."""
+    jobs: dict[str, list[RenderPass]] = {}
+    errors: list[Diagnostic] = []
+    broken: dict[str, list[str]] = {}
+    for s, g, effects in units:
+        try:
+            jobs[s.name], warnings = build_job(s, g, effects, reference)
+        except LanternError as exc:
+            if s.auto:
+                broken[s.name] = [str(d) for d in exc.diagnostics]
+                continue
+            errors.extend(exc.diagnostics)
+            continue
+        for w in warnings:
+            executor.progress(f"warning: {s.display}: {w}")
+    if errors:
+        raise LanternError(errors)
+    return jobs, broken
+
+
+def _judge_tasks(
+    scenes: list[Scene],
+    runs: dict[str, BackendRun],
+    skip: set[str],
+) -> list[JudgeTask]:
+    """One task per rendered case of every scene not in ``skip``."""
+    tasks: list[JudgeTask] = []
+    for s in scenes:
+        if s.name in skip:
+            continue
+        for b, r in runs.items():
+            raw_bits = r.info.details.get("subTexelPrecisionBits") if r.info is not None else None
+            bits = int(raw_bits) if raw_bits is not None and str(raw_bits).isdigit() else None
+            for case, _ in executor.CASES[b]:
+                if (s.name, case) in r.frames:
+                    tasks.append(JudgeTask(s, case, bits, r.frames[(s.name, case)]))
+    return tasks
+
+
+def _not_judged(status: str, reasons: list[str], **extra: Any) -> dict[str, Any]:
+    """A case entry's verdict when no frame was judged."""
+    return dict(
+        status=status, reasons=reasons, max_abs_error=None, mean_abs_error=None, metrics={}, **extra
+    )
+
+
+def _devices(runs: dict[str, BackendRun], ref_info: Any) -> dict[str, Any]:
+    devices: dict[str, Any] = {}
+    for b, r in runs.items():
+        devices[b] = (
+            {"unavailable": r.unavailable}
+            if r.unavailable or r.info is None
+            else {"renderer": r.info.renderer, "version": r.info.version, "details": r.info.details}
+        )
+    devices["ref"] = {
+        "renderer": ref_info.renderer,
+        "version": ref_info.version,
+        "details": ref_info.details,
+    }
+    return devices
+
+
 def _run_units(
     args: ValidateOptions,
     config: Config,
@@ -451,22 +582,7 @@ def _run_units(
     if args.write_scene is not None:
         _write_scenes(args.write_scene, [s for s in scenes if s.auto])
     gen = units[0][1] if units else None
-    jobs: dict[str, list[RenderPass]] = {}
-    errors: list[Diagnostic] = []
-    broken: dict[str, list[str]] = {}  # automatic scenes that could not be made: why
-    for s, g, effects in units:
-        try:
-            jobs[s.name], warnings = build_job(s, g, effects, args.reference)
-        except LanternError as exc:
-            if s.auto:
-                broken[s.name] = [str(d) for d in exc.diagnostics]
-                continue
-            errors.extend(exc.diagnostics)
-            continue
-        for w in warnings:
-            executor.progress(f"warning: {s.display}: {w}")
-    if errors:
-        raise LanternError(errors)
+    jobs, broken = _build_jobs(units, args.reference)
     children = {}
     for b in backends:
         executor.progress(
@@ -475,14 +591,7 @@ def _run_units(
         children[b] = executor.start(b, jobs, gl_context=args.gl_context, vk_device=args.vk_device)
     ref_engine = executor.make_engine("ref")
     ref_info = ref_engine.open()
-    refs = {}
-    ref_times: dict[str, float] = {}
-    edges = {}
     by_scene = {s.name: s for s in scenes}
-    alternatives: dict[str, list[Any]] = {}
-    bands: dict[str, list[Any]] = {}
-    from toolchain.engines.ref import raster
-
     # reference = "none": no reference; the backends are judged against one
     # of them (the baseline), the weaker check (a mistranslation every backend
     # shares goes unseen).
@@ -491,44 +600,8 @@ def _run_units(
         for name, job in jobs.items()
         if any(d.reference == NONE for rp in job for d in rp.draws)
     }
-    for name, job in jobs.items():
-        if name in cross_only:
-            continue
-        executor.progress(f"reference {name}")
-        raster.PROGRESS = lambda text, name=name: executor.progress(f"reference {name}: {text}")
-        interpreter.READS = set()  # the filtered reads' call sites, for the tap band
-        try:
-            t0 = time.perf_counter()
-            refs[name] = _reference(ref_engine, job, by_scene[name])
-            ref_times[name] = time.perf_counter() - t0
-        except LanternError as exc:
-            if not by_scene[name].auto:
-                raise
-            broken[name] = [str(d) for d in exc.diagnostics]
-            continue
-        finally:
-            sites, interpreter.READS = interpreter.READS, None
-        if len(job) > 1:
-            # Post-processing: the final pass is one quad, so the edges that matter
-            # are the scene pass's; render it alone for its primitive map.
-            first = job[0]
-            alone = ref_engine.render_passes(
-                [RenderPass("frame", first.width, first.height, first.clear_color, first.draws)]
-            )
-            edges[name] = alone.primitive
-        stable = _stability(job, Tolerance().stability_shift_px)
-        if stable is not None:
-            executor.progress(f"reference {name}: stability run (float32, ±1/256 px in x and in y)")
-            alternatives[name] = stable
-        lod = _lod_band(job, Tolerance().lod_band)
-        if lod is not None:
-            executor.progress(f"reference {name}: LOD band (±{Tolerance().lod_band:g})")
-            bands[name] = lod
-        taps = _tap_band(job, refs[name].rgba, sites or set())
-        if taps is not None:
-            executor.progress(f"reference {name}: tap band ({len(sites or ())} filtered read(s))")
-            bands[name] = [*bands.get(name, []), *taps]
-    raster.PROGRESS = None
+    made = _references(ref_engine, jobs, by_scene, cross_only, broken)
+    refs = made.refs
     runs = {b: executor.collect(b, *children[b]) for b in backends}
     for b, r in runs.items():
         if r.unavailable:
@@ -539,18 +612,9 @@ def _run_units(
         if found is not None:
             baselines[name], refs[name] = found
     tol = Tolerance()
-    tasks: list[JudgeTask] = []
-    for s in scenes:
-        if s.name in broken or (s.name in cross_only and s.name not in baselines):
-            continue
-        for b in backends:
-            r = runs[b]
-            raw_bits = r.info.details.get("subTexelPrecisionBits") if r.info is not None else None
-            bits = int(raw_bits) if raw_bits is not None and str(raw_bits).isdigit() else None
-            for case, _ in executor.CASES[b]:
-                if (s.name, case) in r.frames:
-                    tasks.append(JudgeTask(s, case, bits, r.frames[(s.name, case)]))
-    judged = judge_all(Judging(tasks, refs, edges, alternatives, jobs, tol, bands))
+    unjudged = set(broken) | (cross_only - set(baselines))
+    tasks = _judge_tasks(scenes, runs, unjudged)
+    judged = judge_all(Judging(tasks, refs, made.edges, made.alternatives, jobs, tol, made.bands))
     cases: list[dict[str, Any]] = []
     crosses: list[dict[str, Any]] = []
     images: dict[str, bytes] = {}
@@ -572,38 +636,13 @@ def _run_units(
                 key = (s.name, case)
                 entry: dict[str, Any] = {"scene": s.name, "backend": case, "images": {}}
                 if s.name in broken:
-                    entry.update(
-                        status="fail",
-                        reasons=broken[s.name],
-                        max_abs_error=None,
-                        mean_abs_error=None,
-                        metrics={},
-                    )
+                    entry.update(_not_judged("fail", broken[s.name]))
                 elif r.unavailable:
-                    entry.update(
-                        status="unavailable",
-                        reasons=[r.unavailable],
-                        max_abs_error=None,
-                        mean_abs_error=None,
-                        metrics={},
-                    )
+                    entry.update(_not_judged("unavailable", [r.unavailable]))
                 elif key in r.errors:
-                    entry.update(
-                        status="fail",
-                        reasons=[f"render failed: {r.errors[key]}"],
-                        max_abs_error=None,
-                        mean_abs_error=None,
-                        metrics={},
-                    )
+                    entry.update(_not_judged("fail", [f"render failed: {r.errors[key]}"]))
                 elif key in r.skipped:  # the build has no such GLSL (ES 100 skipped)
-                    entry.update(
-                        status="unavailable",
-                        skipped=True,
-                        reasons=[r.skipped[key]],
-                        max_abs_error=None,
-                        mean_abs_error=None,
-                        metrics={},
-                    )
+                    entry.update(_not_judged("unavailable", [r.skipped[key]], skipped=True))
                 else:
                     verdict = judged[key]
                     band = verdict.band
@@ -661,7 +700,9 @@ def _run_units(
                     {"effect": e, "technique": t, "path": display_path(p), "line": n}
                     for e, t, p, n in sources
                 ],
-                "reference_time_s": round(ref_times[s.name], 3) if s.name in ref_times else None,
+                "reference_time_s": (
+                    round(made.times[s.name], 3) if s.name in made.times else None
+                ),
                 "reference_suspect": suspect,
             }
         )
@@ -693,23 +734,12 @@ def _run_units(
                 # links from the report folder to the .fx technique lines and the scene file
                 "sources": [{"technique": t, **link(p, report_dir, n)} for _, t, p, n in sources],
                 "file": None if s.auto else link(s.path, report_dir),
-                "reference_time_s": ref_times.get(s.name),
+                "reference_time_s": made.times.get(s.name),
                 "suspect": suspect,
                 "cross_image": next((x["image"] for x in scene_cross if "image" in x), None),
             }
         )
-    devices: dict[str, Any] = {}
-    for b, r in runs.items():
-        devices[b] = (
-            {"unavailable": r.unavailable}
-            if r.unavailable or r.info is None
-            else {"renderer": r.info.renderer, "version": r.info.version, "details": r.info.details}
-        )
-    devices["ref"] = {
-        "renderer": ref_info.renderer,
-        "version": ref_info.version,
-        "details": ref_info.details,
-    }
+    devices = _devices(runs, ref_info)
     summary = {
         k: sum(c["status"] == k for c in cases) for k in ("pass", "warn", "fail", "unavailable")
     }
