@@ -120,7 +120,10 @@ def test_effect_guide_errors() -> None:
     assert "has no effect 'nope'" in unknown.stderr and "lamp" in unknown.stderr
     assert "Traceback" not in unknown.stderr
     missing = run_cli(["guide", "lamp", "--generated", str(REPO / "hlsl")], REPO)
-    assert missing.returncode == 2 and "no manifest (run `lantern build`)" in missing.stderr
+    assert (
+        missing.returncode == 2
+        and "manifest.json not found: run `lantern build` first" in missing.stderr
+    )
     both = run_cli(["guide", "lamp", "--scenes"], REPO)
     assert both.returncode == 2 and "not both" in both.stderr
     ok = run_cli(["guide", "lamp"], REPO)

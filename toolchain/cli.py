@@ -263,21 +263,12 @@ def _guide(args: argparse.Namespace, output: Path) -> int:
             raise EnvironmentProblem("guide: give an EFFECT or --scenes, not both", "FX9000")
         sys.stdout.write(guide.scene_schema() if args.scenes else guide.general())
         return 0
-    import json
-
-    from toolchain.build.model import Manifest, ManifestError
+    from toolchain.build.model import read_manifest
     from toolchain.frontend.source import display_path
 
     folder: Path = args.generated or output
+    manifest = read_manifest(folder)
     path = folder / "manifest.json"
-    try:
-        manifest = Manifest.from_json(json.loads(path.read_text(encoding="utf-8")))
-    except FileNotFoundError:
-        raise EnvironmentProblem(
-            f"{display_path(path)}: no manifest (run `lantern build`)", "FX6010"
-        ) from None
-    except (ValueError, ManifestError) as exc:
-        raise EnvironmentProblem(f"{display_path(path)}: {exc}", "FX6010") from None
     if args.effect not in manifest.effects:
         known = ", ".join(sorted(manifest.effects)) or "none"
         raise EnvironmentProblem(

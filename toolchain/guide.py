@@ -37,21 +37,13 @@ END = "<!-- lantern {}: end -->"
 # -- the dialect table ---------------------------------------------------------------
 
 
-def _flattened(d: Dialect) -> bool:
-    return "--flatten-ubo" in d.cross_flags
-
-
-def _vulkan(d: Dialect) -> bool:
-    return "--vulkan-semantics" in d.cross_flags
-
-
 def _uniforms_row(d: Dialect) -> str:
-    if _flattened(d):
+    if d.flattened_block:
         return (
             "`uniform vec4 Globals[N]`: the block's bytes as N vec4s in one "
             "`glUniform4fv` (a linker may drop the array if no stage reads it)"
         )
-    if _vulkan(d):
+    if d.vulkan:
         return "std140 block `Globals`, `set = 0, binding = 0`"
     why = "ES 3.0 has none" if d.es else "GL 3.3 and macOS's GL 4.1 have none"
     return (
@@ -61,7 +53,7 @@ def _uniforms_row(d: Dialect) -> str:
 
 
 def _samplers_row(d: Dialect) -> str:
-    if _vulkan(d):
+    if d.vulkan:
         return "combined image samplers, `set = 0, binding = 1 + sN`"
     return "`uniform samplerXD name`: set it to texture unit 1 + sN with `glUniform1i`"
 

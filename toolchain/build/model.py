@@ -19,8 +19,9 @@ initialisers, the conventions, a variant's selection) are kept as read.
 Paths are relative to the output folder, '/' separated; ``manifest.dumps``
 writes keys sorted, and lists keep declaration order.
 
-This module is light (the standard library only): a no-op ``lantern check``
-and the validator read manifests without the compiler.
+This module is light (the standard library and ``diagnostics``): a no-op
+``lantern check``, ``lantern guide`` and the validator read manifests without
+the compiler; ``read_manifest`` is the one way they read a built folder's.
 """
 
 from __future__ import annotations
@@ -30,7 +31,11 @@ import json
 import re
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Any, Self, TypeVar
+
+from toolchain.diagnostics import EnvironmentProblem
+from toolchain.frontend.source import display_path
 
 SCHEMA = 1
 STAGES = ("vert", "frag")  # a pass's stages, in draw order
@@ -875,3 +880,26 @@ class Manifest:
         )
         o.done()
         return out
+
+
+def read_manifest(folder: Path) -> Manifest:
+    """``folder``'s manifest.json; a missing, unreadable or malformed one is an
+    EnvironmentProblem (FX6010) naming the file and what to do."""
+    path = folder / "manifest.json"
+    try:
+        data = json.loads(path.read_text(encoding="utf-8"))
+    except FileNotFoundError:
+        raise EnvironmentProblem(
+            f"{display_path(path)} not found: run `lantern build` first", "FX6010"
+        ) from None
+    except (OSError, ValueError) as exc:
+        raise EnvironmentProblem(
+            f"{display_path(path)} is not a readable manifest: {exc}", "FX6010"
+        ) from None
+    try:
+        return Manifest.from_json(data)
+    except ManifestError as exc:
+        raise EnvironmentProblem(
+            f"{display_path(path)} is not a lantern manifest: {exc} (`lantern build` rewrites it)",
+            "FX6010",
+        ) from None

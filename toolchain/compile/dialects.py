@@ -40,10 +40,20 @@ class Dialect:
         return not (self.es and self.version < 300)
 
     @property
+    def vulkan(self) -> bool:
+        """GLSL for Vulkan: set/binding decorations, Vulkan's clip space."""
+        return "--vulkan-semantics" in self.cross_flags
+
+    @property
+    def flattened_block(self) -> bool:
+        """The uniform block as the register array ``uniform vec4 Globals[N]``."""
+        return "--flatten-ubo" in self.cross_flags
+
+    @property
     def window_y_up(self) -> bool:
         """An OpenGL dialect: ``dFdy`` is along GL's window y, which points up the
         picture on a lower-left-origin framebuffer (GL's default)."""
-        return "--vulkan-semantics" not in self.cross_flags
+        return not self.vulkan
 
     @property
     def vertex_lod_extension(self) -> str | None:

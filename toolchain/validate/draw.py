@@ -8,7 +8,6 @@ come from the manifest's sampler states.
 
 from __future__ import annotations
 
-import json
 from collections.abc import Callable
 from dataclasses import dataclass, replace
 from functools import cache
@@ -18,13 +17,12 @@ from typing import Any
 import numpy as np
 import numpy.typing as npt
 
-from toolchain.build.model import STAGES, Manifest, ManifestError, StructField, Uniform
+from toolchain.build.model import STAGES, Manifest, StructField, Uniform, read_manifest
 from toolchain.compile.spirv import reflect
-from toolchain.diagnostics import Diagnostic, EnvironmentProblem, LanternError
+from toolchain.diagnostics import Diagnostic, LanternError
 from toolchain.engines import mips
 from toolchain.engines.base import DrawCall, RenderPass, Texture, VertexAttribute
 from toolchain.engines.states import draw_state_of
-from toolchain.frontend.source import display_path
 from toolchain.frontend.types import parse_type
 from toolchain.scenes import geometry, xna
 from toolchain.scenes.loader import BLOOM_EFFECT, Scene, TextureSource
@@ -59,25 +57,7 @@ class Generated:
 
 
 def load_generated(folder: Path) -> Generated:
-    path = folder / "manifest.json"
-    try:
-        data = json.loads(path.read_text(encoding="utf-8"))
-    except FileNotFoundError:
-        raise EnvironmentProblem(
-            f"{display_path(path)} not found: run `lantern build` first", "FX6010"
-        ) from None
-    except (OSError, ValueError) as exc:
-        raise EnvironmentProblem(
-            f"{display_path(path)} is not a readable manifest: {exc}", "FX6010"
-        ) from None
-    try:
-        manifest = Manifest.from_json(data)
-    except ManifestError as exc:
-        raise EnvironmentProblem(
-            f"{display_path(path)} is not a lantern manifest: {exc} (`lantern build` rewrites it)",
-            "FX6010",
-        ) from None
-    return Generated(folder, manifest)
+    return Generated(folder, read_manifest(folder))
 
 
 def _shape(type_name: str) -> tuple[int, int] | None:
