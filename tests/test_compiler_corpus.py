@@ -37,6 +37,7 @@ from typing import Any
 import numpy as np
 import pytest
 
+from tests.conftest import shared_temp
 from toolchain.build import builder
 from toolchain.compile import spirv
 from toolchain.compile.pipeline import DIALECTS
@@ -80,9 +81,7 @@ class CorpusBuild:
 
 @pytest.fixture(scope="session")
 def corpus(tmp_path_factory: pytest.TempPathFactory) -> CorpusBuild:
-    base = tmp_path_factory.getbasetemp()
-    shared = base.parent if os.environ.get("PYTEST_XDIST_WORKER") else base
-    out = shared / "lantern-corpus-build"
+    out = shared_temp(tmp_path_factory) / "lantern-corpus-build"
     plan, _ = builder.build(CORPUS, out, os.cpu_count() or 2)
     assert not plan.diagnostics, "\n".join(str(d) for d in plan.diagnostics)
     assert sorted(plan.expected) == sorted(builder.existing_files(out))
